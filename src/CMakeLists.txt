@@ -29,6 +29,7 @@ add_library(skelhex
   skelhex/stages/refine_structure.cpp
   skelhex/stages/resample_skeleton.cpp
   skelhex/stages/smooth_interior.cpp
+  skelhex/stages/terminal_cubes.cpp
   skelhex/stages/untangle.cpp
 )
 add_library(skelhex::skelhex ALIAS skelhex)

@@ -146,7 +146,18 @@ TEST(TubularStructure, chain_between_two_leaves_is_a_stack_of_hexes)
     Skeleton s{{Vec3::Zero()}, {1.0}, {}};
     add_arm(s, 0, Vec3::UnitX(), 8, 1.0);
     const TubularStructure t = build_tubular_structure(s);
-    EXPECT_EQ(t.mesh.hexes.size(), s.edges.size());
+    ASSERT_EQ(t.mesh.hexes.size(), s.edges.size() + 2);  // one terminal cube per leaf
+    int before_first = 0, after_last = 0;
+    for (const HexLabel& label : t.labels) {
+        before_first += label.slab == -1;
+        after_last += label.slab == static_cast<int>(s.edges.size());
+    }
+    EXPECT_EQ(before_first, 1);
+    EXPECT_EQ(after_last, 1);
+    double reach = 0;
+    for (const Vec3& p : t.mesh.points) reach = std::max(reach, p.x());
+    EXPECT_GT(reach, s.points.back().x() + 0.5 * s.radii.back());  // the cap lies ahead of the leaf
+    EXPECT_LT(reach, s.points.back().x() + s.radii.back());        // but inside its sphere
     expect_valid(s, "chain");
 }
 

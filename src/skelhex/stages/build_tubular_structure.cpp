@@ -13,6 +13,7 @@
 #include "skelhex/core/assert.h"
 #include "skelhex/core/error.h"
 #include "skelhex/stages/build_junction_block.h"
+#include "skelhex/stages/terminal_cubes.h"
 
 namespace skelhex {
 namespace {
@@ -275,7 +276,7 @@ TubularStructure build_tubular_structure(const Skeleton& skeleton, const Tubular
             throw InputError("skeleton node " + std::to_string(v) + " has no positive radius");
         }
     }
-    return Builder(skeleton, options).build();
+    return add_terminal_cubes(Builder(skeleton, options).build(), skeleton);
 }
 
 }  // namespace skelhex

@@ -23,7 +23,8 @@ struct TubularStructureOptions {
 struct HexLabel {
     int block = no_index;  ///< junction node whose block holds the hex
     int arc = no_index;    ///< index into TubularStructure::arcs
-    int slab = no_index;   ///< slab along the arc: between arc nodes slab and slab + 1
+    int slab = no_index;   ///< slab along the arc: between arc nodes slab and slab + 1; the
+                           ///< terminal cubes are slabs -1 and m (arc of m + 1 nodes)
     int sector = 0;        ///< position inside the coarse hex after gridding (0 before)
     int level = 0;         ///< number of 2x2x2 splits applied
 };
