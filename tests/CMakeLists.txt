@@ -1,6 +1,7 @@
 include(GoogleTest)
 
 add_executable(skelhex_tests
+  contact_surface_test.cpp
   extract_skeleton_test.cpp
   fixtures.cpp
   hex_mesh_io_test.cpp
