@@ -422,6 +422,30 @@ TEST(Untangle, surface_attraction_brings_a_free_boundary_onto_the_sphere)
     }
 }
 
+TEST(Untangle, surface_points_stay_on_the_surface_where_they_can)
+{
+    // A pillowed tangled ball whose boundary lies on the sphere: the boundary is held there,
+    // sliding on the sphere only, so it stays on it exactly while the interior untangles.
+    const Ball ball = pillowed(tangled_ball(6, 0.6, 3), 0.3);
+    ASSERT_GT(n_inverted(ball.mesh), 0);
+    SurfaceAttraction surface;
+    surface.on_surface = ball.is_boundary;
+    surface.closest_on_surface = [&](const Vec3& x) {
+        const Vec3 n = (x - ball.centre).normalized();
+        return UntangleSurfacePoint{ball.centre + ball.radius * n, n};
+    };
+    const std::vector<bool> locked(ball.mesh.points.size(), false);
+    const UntangleResult r = untangle(ball.mesh, locked, ball_sizes(ball), surface);
+    report("pillowed ball, held boundary", r.stats);
+    EXPECT_EQ(n_inverted(r.mesh), 0);
+    EXPECT_GT(r.stats.n_inverted_before, 0);
+    for (size_t v = 0; v < ball.mesh.points.size(); ++v) {
+        if (ball.is_boundary[v]) {
+            EXPECT_NEAR((r.mesh.points[v] - ball.centre).norm(), ball.radius, 1e-12);
+        }
+    }
+}
+
 TEST(Untangle, bad_input_is_an_input_error)
 {
     const HexMesh mesh = test::hex_grid(1, 1, 1);

@@ -97,7 +97,8 @@ PipelineResult run_pipeline(const TriMesh& surface,
     r.gridded = refine_structure(r.coarse, options.level);
     clock.done("gridding", cat("level ", options.level, ": ", r.gridded.mesh.hexes.size(), " hexes"));
 
-    r.projected = project_to_surface(r.gridded.mesh, r.gridded.point_origin, index, options.projection);
+    r.projected = project_to_surface(r.gridded.mesh, r.gridded.point_origin, surface, index,
+                                     options.projection);
     clock.done("projection", cat(r.projected.stats.n_boundary_points, " boundary points, ",
                                  r.projected.stats.n_closest_fallbacks, " by closest point"));
 

@@ -3,6 +3,7 @@
 #include "skelhex/stages/project_to_surface.h"
 
 #include <algorithm>
+#include <array>
 
 #include "skelhex/mesh/hex_topology.h"
 #include "skelhex/mesh/surface_index.h"
@@ -10,85 +11,158 @@
 namespace skelhex {
 namespace {
 
-// Closest surface point and the surface normal there.
-struct Foot {
+// Barycentric coordinates of p (on the triangle's plane) in triangle abc.
+Vec3 barycentric(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+    const Vec3 n = (b - a).cross(c - a);
+    const double area2 = n.squaredNorm();
+    if (area2 == 0) return Vec3::Constant(1.0 / 3);
+    const double u = (c - b).cross(p - b).dot(n) / area2;
+    const double v = (a - c).cross(p - c).dot(n) / area2;
+    return {u, v, 1 - u - v};
+}
+
+// A triangle of the input surface as a sample for the matching: its centroid and area.
+struct Sample {
     Vec3 point;
-    Vec3 normal;
+    double weight;
 };
 
-Foot closest(const SurfaceIndex& surface, const Vec3& p)
+std::vector<Sample> triangle_samples(const TriMesh& surface)
 {
-    const SurfacePoint q = surface.closest_point(p);
-    return {q.point, surface.triangle_normal(q.triangle)};
+    std::vector<Sample> samples;
+    samples.reserve(surface.triangles.size());
+    for (const auto& t : surface.triangles) {
+        const Vec3& a = surface.points[t[0]];
+        const Vec3& b = surface.points[t[1]];
+        const Vec3& c = surface.points[t[2]];
+        const double area = 0.5 * (b - a).cross(c - a).norm();
+        if (area > 0) samples.push_back({(a + b + c) / 3, area});
+    }
+    return samples;
 }
+
+class Projector {
+public:
+    Projector(const HexMesh& mesh, const TriMesh& surface, const SurfaceIndex& index,
+              const ProjectionOptions& options)
+        : index_(index), options_(options), samples_(triangle_samples(surface)),
+          neighbours_(mesh.points.size())
+    {
+        for (const BoundaryQuad& quad : build_topology(mesh).boundary) {
+            const auto& c = quad.corners;
+            triangles_.push_back({c[0], c[1], c[2]});
+            triangles_.push_back({c[0], c[2], c[3]});
+            for (int i = 0; i < 4; ++i) {
+                neighbours_[c[i]].push_back(c[(i + 1) % 4]);
+                neighbours_[c[(i + 1) % 4]].push_back(c[i]);
+            }
+        }
+        for (int v = 0; v < static_cast<int>(mesh.points.size()); ++v) {
+            auto& n = neighbours_[v];
+            if (n.empty()) continue;
+            points_.push_back(v);
+            std::sort(n.begin(), n.end());
+            n.erase(std::unique(n.begin(), n.end()), n.end());
+        }
+    }
+
+    const std::vector<int>& boundary_points() const { return points_; }
+
+    // Rays from the skeleton, closest point where a ray fails. Returns the number of fallbacks.
+    int cast_rays(std::vector<Vec3>& x, const std::vector<Vec3>& origin) const
+    {
+        int fallbacks = 0;
+        for (int v : points_) {
+            const Vec3 dir = x[v] - origin[v];
+            const double reach = dir.norm();
+            if (reach > 0) {
+                const auto hit = index_.first_hit(origin[v], dir / reach);
+                if (hit && (hit->point - origin[v]).norm() <= options_.max_ray_factor * reach &&
+                    index_.triangle_normal(hit->triangle).dot(dir) > 0) {
+                    x[v] = hit->point;
+                    continue;
+                }
+            }
+            x[v] = index_.closest_point(x[v]).point;
+            ++fallbacks;
+        }
+        return fallbacks;
+    }
+
+    // Every point moves toward the mean of its boundary neighbours, tangentially, then back
+    // onto the surface.
+    void relax(std::vector<Vec3>& x) const
+    {
+        std::vector<Vec3> moved = x;
+        for (int v : points_) {
+            Vec3 mean = Vec3::Zero();
+            for (int w : neighbours_[v]) mean += x[w];
+            mean /= static_cast<double>(neighbours_[v].size());
+            const SurfacePoint foot = index_.closest_point(x[v]);
+            const Vec3 normal = index_.triangle_normal(foot.triangle);
+            Vec3 move = options_.relax_step * (mean - x[v]);
+            move -= move.dot(normal) * normal;
+            moved[v] = index_.closest_point(x[v] + move).point;
+        }
+        x = std::move(moved);
+    }
+
+    // Surface-to-boundary matching: every surface sample is given to its closest point on the
+    // boundary quads, split among the triangle's corners by barycentric weight; each boundary
+    // point moves toward the weighted centroid of what it received. Uncovered tips and
+    // concavities pull the nearest quads onto them.
+    void match(std::vector<Vec3>& x) const
+    {
+        const SurfaceIndex boundary(TriMesh{x, triangles_});
+        std::vector<Vec3> pull(x.size(), Vec3::Zero());
+        std::vector<double> weight(x.size(), 0);
+        for (const Sample& s : samples_) {
+            const SurfacePoint q = boundary.closest_point(s.point);
+            const auto& t = triangles_[q.triangle];
+            const Vec3 lambda = barycentric(q.point, x[t[0]], x[t[1]], x[t[2]]).cwiseMax(0);
+            const double total = lambda.sum();
+            for (int i = 0; i < 3; ++i) {
+                const double w = s.weight * lambda[i] / total;
+                pull[t[i]] += w * s.point;
+                weight[t[i]] += w;
+            }
+        }
+        for (int v : points_) {
+            if (weight[v] == 0) continue;
+            const Vec3 centroid = pull[v] / weight[v];
+            x[v] = index_.closest_point(x[v] + options_.match_step * (centroid - x[v])).point;
+        }
+    }
+
+private:
+    const SurfaceIndex& index_;
+    const ProjectionOptions& options_;
+    std::vector<Sample> samples_;
+    std::vector<std::vector<int>> neighbours_;
+    std::vector<int> points_;
+    std::vector<std::array<int, 3>> triangles_;  ///< the boundary quads, two triangles each
+};
 
 }  // namespace
 
 ProjectedMesh project_to_surface(const HexMesh& mesh,
                                  const std::vector<Vec3>& point_origin,
-                                 const SurfaceIndex& surface,
+                                 const TriMesh& surface,
+                                 const SurfaceIndex& index,
                                  const ProjectionOptions& options)
 {
-    const std::vector<BoundaryQuad> boundary = build_topology(mesh).boundary;
+    const Projector projector(mesh, surface, index, options);
     ProjectedMesh result{mesh, std::vector<bool>(mesh.points.size(), false), {}};
+    for (int v : projector.boundary_points()) result.is_boundary[v] = true;
     std::vector<Vec3>& x = result.mesh.points;
-    std::vector<std::vector<int>> neighbours(mesh.points.size());
-    for (const BoundaryQuad& quad : boundary) {
-        for (int i = 0; i < 4; ++i) {
-            const int a = quad.corners[i], b = quad.corners[(i + 1) % 4];
-            result.is_boundary[a] = true;
-            neighbours[a].push_back(b);
-            neighbours[b].push_back(a);
-        }
-    }
-    std::vector<int> points;
-    for (int v = 0; v < static_cast<int>(x.size()); ++v) {
-        if (!result.is_boundary[v]) continue;
-        points.push_back(v);
-        auto& n = neighbours[v];
-        std::sort(n.begin(), n.end());
-        n.erase(std::unique(n.begin(), n.end()), n.end());
-    }
-    result.stats.n_boundary_points = static_cast<int>(points.size());
-
-    // 1. Rays from the skeleton.
-    std::vector<Vec3> normal(x.size(), Vec3::Zero());
-    for (int v : points) {
-        const Vec3 dir = x[v] - point_origin[v];
-        const double reach = dir.norm();
-        bool placed = false;
-        if (reach > 0) {
-            const auto hit = surface.first_hit(point_origin[v], dir / reach);
-            if (hit && (hit->point - point_origin[v]).norm() <= options.max_ray_factor * reach &&
-                surface.triangle_normal(hit->triangle).dot(dir) > 0) {
-                x[v] = hit->point;
-                normal[v] = surface.triangle_normal(hit->triangle);
-                placed = true;
-                ++result.stats.n_ray_hits;
-            }
-        }
-        if (!placed) {
-            const Foot foot = closest(surface, x[v]);
-            x[v] = foot.point;
-            normal[v] = foot.normal;
-            ++result.stats.n_closest_fallbacks;
-        }
-    }
-
-    // 2. Relaxation on the surface, with every surface vertex pulling its closest boundary point.
-    for (int iteration = 0; iteration < options.relax_iterations; ++iteration) {
-        std::vector<Vec3> moved = x;
-        for (int v : points) {
-            Vec3 mean = Vec3::Zero();
-            for (int w : neighbours[v]) mean += x[w];
-            mean /= static_cast<double>(neighbours[v].size());
-            Vec3 move = options.relax_step * (mean - x[v]);
-            move -= move.dot(normal[v]) * normal[v];
-            const Foot foot = closest(surface, x[v] + move);
-            moved[v] = foot.point;
-            normal[v] = foot.normal;
-        }
-        x = std::move(moved);
+    result.stats.n_boundary_points = static_cast<int>(projector.boundary_points().size());
+    result.stats.n_closest_fallbacks = projector.cast_rays(x, point_origin);
+    result.stats.n_ray_hits = result.stats.n_boundary_points - result.stats.n_closest_fallbacks;
+    for (int i = 0; i < options.relax_iterations; ++i) projector.relax(x);
+    for (int i = 0; i < options.match_iterations; ++i) {
+        projector.match(x);
+        projector.relax(x);
     }
     return result;
 }

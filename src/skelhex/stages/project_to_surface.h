@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "skelhex/mesh/hex_mesh.h"
+#include "skelhex/mesh/tri_mesh.h"
 
 namespace skelhex {
 
@@ -13,11 +14,15 @@ class SurfaceIndex;
 /// Maps the boundary of the hex mesh onto the input surface (paper Sec. 6, ../shared/DESIGN.md
 /// section 6): a ray from the skeleton point each boundary point was built from, through the
 /// point, to the first surface hit (closest point when the ray misses or goes too far), then
-/// tangential relaxation on the surface. Interior points do not move.
+/// tangential relaxation on the surface, and bidirectional matching: every surface triangle pulls
+/// the corners of its closest boundary quad, so that quads cover thin tips and follow
+/// concavities instead of bridging them. Interior points do not move.
 struct ProjectionOptions {
     double max_ray_factor = 4;  ///< reject hits farther than this times the origin-to-point distance
     int relax_iterations = 10;  ///< rounds of tangential relaxation
     double relax_step = 0.5;    ///< fraction of the move toward the neighbours' mean per round
+    int match_iterations = 10;  ///< rounds of bidirectional matching, each followed by relaxation
+    double match_step = 0.5;    ///< fraction of the move toward the matched surface centroid
 };
 
 struct ProjectionStats {
@@ -32,10 +37,12 @@ struct ProjectedMesh {
     ProjectionStats stats;
 };
 
-/// `point_origin` holds, per point, the skeleton point it comes from (inside the surface).
+/// `point_origin` holds, per point, the skeleton point it comes from (inside the surface);
+/// `index` is the spatial index of `surface`.
 ProjectedMesh project_to_surface(const HexMesh& mesh,
                                  const std::vector<Vec3>& point_origin,
-                                 const SurfaceIndex& surface,
+                                 const TriMesh& surface,
+                                 const SurfaceIndex& index,
                                  const ProjectionOptions& options = {});
 
 }  // namespace skelhex

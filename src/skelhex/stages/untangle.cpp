@@ -831,6 +831,40 @@ UntangleResult Untangler::run()
     return result;
 }
 
+/// Iteration counts of `run` added to `total`.
+void add_work(UntangleStats& total, const UntangleStats& run)
+{
+    total.n_outer_iterations += run.n_outer_iterations;
+    total.n_smooth_iterations += run.n_smooth_iterations;
+    total.n_lbfgs_iterations += run.n_lbfgs_iterations;
+    total.n_evaluations += run.n_evaluations;
+    total.n_line_search_failures += run.n_line_search_failures;
+    total.n_polish_moves += run.n_polish_moves;
+}
+
+/// The points of the inverted hexes and of the hexes within `rings` rings of them.
+std::vector<bool> near_inverted(const HexMesh& mesh, int rings)
+{
+    std::vector<bool> near(mesh.points.size(), false);
+    const std::vector<double> sj = scaled_jacobians(mesh);
+    for (size_t h = 0; h < mesh.hexes.size(); ++h) {
+        if (sj[h] > 0) continue;
+        for (int v : mesh.hexes[h]) near[v] = true;
+    }
+    for (int ring = 0; ring < rings; ++ring) {
+        std::vector<bool> grown = near;
+        for (const auto& hex : mesh.hexes) {
+            if (std::none_of(hex.begin(), hex.end(), [&](int v) { return near[v]; })) continue;
+            for (int v : hex) grown[v] = true;
+        }
+        near = std::move(grown);
+    }
+    return near;
+}
+
+/// Rings of hexes around the inverted ones whose surface points the first release frees.
+constexpr int release_rings = 2;
+
 }  // namespace
 
 UntangleResult untangle(const HexMesh& mesh,
@@ -860,40 +894,62 @@ UntangleResult untangle(const HexMesh& mesh,
     if (!has_surface) return untangle(mesh, is_locked, target_size, options);
     if (!surface.closest_on_surface) throw InputError("untangle: closest_on_surface is not set");
 
-    UntangleResult free_run = Untangler(mesh, is_locked, target_size, &surface, {}, options).run();
-    if (!options.final_projection) return free_run;
+    const size_t n_points = mesh.points.size();
+    UntangleStats work;  // iteration counts over every run
+    auto run = [&](const HexMesh& start, const std::vector<bool>& held) {
+        std::vector<bool> locked = is_locked;
+        for (size_t v = 0; v < n_points; ++v) locked[v] = locked[v] || held[v];
+        UntangleResult r = Untangler(start, locked, target_size, &surface, held, options).run();
+        add_work(work, r.stats);
+        return r;
+    };
+    auto finish = [&](UntangleResult r) {
+        const UntangleStats s = r.stats;
+        r.stats = work;
+        r.stats.n_inverted_after = s.n_inverted_after;
+        r.stats.min_sj_after = s.min_sj_after;
+        r.stats.mean_sj_after = s.mean_sj_after;
+        r.stats.max_surface_distance_rel = s.max_surface_distance_rel;
+        r.stats.seconds = timer.seconds();
+        return r;
+    };
 
-    // Final projection, then a locked-boundary run (DESIGN §8.2, option b) whose polish slides
-    // the projected points on the surface.
-    HexMesh projected = free_run.mesh;
-    std::vector<bool> locked = is_locked;
-    std::vector<bool> sliding(mesh.points.size(), false);
-    for (size_t v = 0; v < projected.points.size(); ++v) {
+    // The surface points start held where the projection put them (snapped onto S), sliding on
+    // S in the polish only, so the fit to the surface survives. Where hexes stay inverted, the
+    // surface points around them are released (attracted to S, not held on it), in growing
+    // neighbourhoods.
+    HexMesh snapped = mesh;
+    std::vector<bool> held(n_points, false);
+    for (size_t v = 0; v < n_points; ++v) {
         if (!surface.on_surface[v] || is_locked[v]) continue;
-        projected.points[v] = surface.closest_on_surface(projected.points[v]).point;
-        locked[v] = true;
-        sliding[v] = true;
+        snapped.points[v] = surface.closest_on_surface(snapped.points[v]).point;
+        held[v] = true;
     }
-    UntangleResult locked_run =
-        Untangler(projected, locked, target_size, &surface, sliding, options).run();
-    UntangleStats& s = locked_run.stats;
-    const UntangleStats& f = free_run.stats;
-    if (s.n_inverted_after > f.n_inverted_after) {
-        free_run.stats.seconds = timer.seconds();
-        return free_run;
+    UntangleResult best = run(snapped, held);
+    work.n_inverted_before = best.stats.n_inverted_before;
+    work.min_sj_before = best.stats.min_sj_before;
+    work.min_sj_untangled = best.stats.min_sj_untangled;
+    for (int round = 0; round < options.release_rounds && best.stats.n_inverted_after > 0; ++round) {
+        const std::vector<bool> near = near_inverted(best.mesh, release_rings << round);
+        for (size_t v = 0; v < n_points; ++v) held[v] = held[v] && !near[v];
+        UntangleResult next = run(best.mesh, held);
+        if (next.stats.n_inverted_after <= best.stats.n_inverted_after) best = std::move(next);
     }
-    s.n_outer_iterations += f.n_outer_iterations;
-    s.n_smooth_iterations += f.n_smooth_iterations;
-    s.n_lbfgs_iterations += f.n_lbfgs_iterations;
-    s.n_evaluations += f.n_evaluations;
-    s.n_line_search_failures += f.n_line_search_failures;
-    s.n_polish_moves += f.n_polish_moves;
-    s.n_inverted_before = f.n_inverted_before;
-    s.min_sj_before = f.min_sj_before;
-    s.min_sj_untangled = f.min_sj_untangled;
-    s.max_surface_distance_rel = 0;
-    s.seconds = timer.seconds();
-    return locked_run;
+    if (best.stats.n_inverted_after == 0) return finish(std::move(best));
+
+    // Last resort: every surface point free and attracted, then snapped and held once more.
+    UntangleResult free_run = run(mesh, std::vector<bool>(n_points, false));
+    if (free_run.stats.n_inverted_after < best.stats.n_inverted_after) best = std::move(free_run);
+    if (options.final_projection) {
+        HexMesh projected = best.mesh;
+        for (size_t v = 0; v < n_points; ++v) {
+            held[v] = surface.on_surface[v] && !is_locked[v];
+            if (held[v]) projected.points[v] = surface.closest_on_surface(projected.points[v]).point;
+        }
+        UntangleResult held_run = run(projected, held);
+        if (held_run.stats.n_inverted_after <= best.stats.n_inverted_after) best = std::move(held_run);
+    }
+    return finish(std::move(best));
 }
 
 namespace detail {

@@ -50,8 +50,10 @@ struct UntangleOptions {
                                      ///< sweep moves (at least one hex)
     double surface_normal_weight = 100;  ///< w of SurfaceAttraction
     double surface_tangent_weight = 1;   ///< w_t of SurfaceAttraction
-    bool final_projection = true;  ///< surface mode: at the end, snap the on-surface points onto S
-                                   ///< and re-run with them locked, the polish sliding them on S
+    int release_rounds = 3;  ///< surface mode: the on-surface points start held on S; each
+                             ///< round releases those near the hexes still inverted (2, 4, 8 rings)
+    bool final_projection = true;  ///< surface mode, when the releases fail and every on-surface
+                                   ///< point was freed: snap them onto S and re-run with them held
                                    ///< (kept unless it leaves more hexes inverted)
 };
 
@@ -90,7 +92,9 @@ UntangleResult untangle(const HexMesh& mesh,
                         const std::vector<double>& target_size,
                         const UntangleOptions& options = {});
 
-/// As above, with the free points flagged in `surface.on_surface` attracted to a surface.
+/// As above, with the points flagged in `surface.on_surface` kept on a surface: held on it
+/// (sliding in the polish) first, then released near the hexes that stay inverted, where the
+/// attraction pulls them back toward it.
 UntangleResult untangle(const HexMesh& mesh,
                         const std::vector<bool>& is_locked,
                         const std::vector<double>& target_size,
