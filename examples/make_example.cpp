@@ -1,16 +1,16 @@
 // Copyright (c) 2026 the skelhex authors
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Generates the example of the README: a bent tube (a 120 degree arc of a circle, flat ends) as
-// a triangle surface, its curve-skeleton and an O-grid hex mesh, all made here from formulas.
+// Generates the example of the README: a bent capsule (a tube along a 120 degree arc of a
+// circle, closed by two half-spheres) as a triangle surface and its curve-skeleton, both made
+// here from formulas.
 //
-//   skelhex_make_example OUTPUT_DIR   writes bent_tube.obj, bent_tube.skel, bent_tube.mesh
+//   skelhex_make_example OUTPUT_DIR   writes bent_tube.obj and bent_tube.skel
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <numbers>
 
-#include "skelhex/io/hex_mesh_io.h"
 #include "skelhex/io/skeleton_io.h"
 #include "skelhex/io/tri_mesh_io.h"
 
@@ -22,37 +22,62 @@ constexpr double bend_radius = 2.0;
 constexpr double tube_radius = 0.5;
 constexpr double arc_angle = 2 * std::numbers::pi / 3;
 
-// Point at arc parameter t in [0, 1], offset (u, v) in the normal plane (u radial, v along y).
-Vec3 tube_point(double t, double u, double v)
+Vec3 axis_point(double t)
 {
     const double phi = arc_angle * t;
-    const Vec3 radial(std::cos(phi), 0, std::sin(phi));
-    return (bend_radius + u) * radial + Vec3(0, v, 0);
+    return bend_radius * Vec3(std::cos(phi), 0, std::sin(phi));
 }
 
-skelhex::TriMesh surface(int n_around, int n_along)
+// Point of the capsule: t in [0, 1] along the arc; the half-spheres are t < 0 and t > 1 in the
+// sense that `lift` in [-1, 1] (sine of the polar angle) moves along the end tangents.
+Vec3 capsule_point(double t, double theta, double lift)
 {
+    const double end = t <= 0 ? 0.0 : 1.0;
+    const double phi = arc_angle * end;
+    const Vec3 radial(std::cos(phi), 0, std::sin(phi));
+    const Vec3 tangent(-std::sin(phi), 0, std::cos(phi));
+    if (lift == 0) {
+        const double along = arc_angle * t;
+        const Vec3 r(std::cos(along), 0, std::sin(along));
+        return axis_point(t) + tube_radius * (std::cos(theta) * r + std::sin(theta) * Vec3::UnitY());
+    }
+    const double ring = std::sqrt(1 - lift * lift);
+    return axis_point(end) + tube_radius * (ring * (std::cos(theta) * radial + std::sin(theta) * Vec3::UnitY()) +
+                                            lift * tangent);
+}
+
+skelhex::TriMesh surface(int n_around, int n_along, int n_cap)
+{
+    // Rings from the tip of the start half-sphere to the tip of the end one; the tips are
+    // single points.
+    struct Ring {
+        double t, lift;
+    };
+    std::vector<Ring> rings;
+    for (int k = n_cap - 1; k > 0; --k) rings.push_back({0, -std::sin(0.5 * std::numbers::pi * k / n_cap)});
+    for (int i = 0; i <= n_along; ++i) rings.push_back({double(i) / n_along, 0});
+    for (int k = 1; k < n_cap; ++k) rings.push_back({1, std::sin(0.5 * std::numbers::pi * k / n_cap)});
+
     skelhex::TriMesh mesh;
-    for (int i = 0; i <= n_along; ++i) {
+    for (const Ring& ring : rings) {
         for (int j = 0; j < n_around; ++j) {
-            const double theta = 2 * std::numbers::pi * j / n_around;
-            mesh.points.push_back(tube_point(double(i) / n_along, tube_radius * std::cos(theta),
-                                             tube_radius * std::sin(theta)));
+            mesh.points.push_back(capsule_point(ring.t, 2 * std::numbers::pi * j / n_around, ring.lift));
         }
     }
+    const int n_rings = static_cast<int>(rings.size());
     auto id = [&](int i, int j) { return i * n_around + (j % n_around); };
-    for (int i = 0; i < n_along; ++i) {
+    for (int i = 0; i + 1 < n_rings; ++i) {
         for (int j = 0; j < n_around; ++j) {
             mesh.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
             mesh.triangles.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
         }
     }
-    const int start = static_cast<int>(mesh.points.size());
-    mesh.points.push_back(tube_point(0, 0, 0));
-    mesh.points.push_back(tube_point(1, 0, 0));
+    const int first_tip = static_cast<int>(mesh.points.size());
+    mesh.points.push_back(capsule_point(0, 0, -1));
+    mesh.points.push_back(capsule_point(1, 0, 1));
     for (int j = 0; j < n_around; ++j) {
-        mesh.triangles.push_back({start, id(0, j + 1), id(0, j)});
-        mesh.triangles.push_back({start + 1, id(n_along, j), id(n_along, j + 1)});
+        mesh.triangles.push_back({first_tip, id(0, j + 1), id(0, j)});
+        mesh.triangles.push_back({first_tip + 1, id(n_rings - 1, j), id(n_rings - 1, j + 1)});
     }
     return mesh;
 }
@@ -61,68 +86,11 @@ skelhex::Skeleton skeleton(int n_nodes)
 {
     skelhex::Skeleton s;
     for (int i = 0; i < n_nodes; ++i) {
-        s.points.push_back(tube_point(double(i) / (n_nodes - 1), 0, 0));
+        s.points.push_back(axis_point(double(i) / (n_nodes - 1)));
         s.radii.push_back(tube_radius);
         if (i > 0) s.edges.push_back({i - 1, i});
     }
     return s;
-}
-
-// O-grid section: an n x n square of side 2a in the middle, one ring of 4n quads around it.
-struct Section {
-    std::vector<std::array<double, 2>> points;
-    std::vector<std::array<int, 4>> quads;  // counter-clockwise in (u, v)
-};
-
-Section o_grid(int n)
-{
-    Section section;
-    const double a = 0.45 * tube_radius;
-    for (int j = 0; j <= n; ++j) {
-        for (int i = 0; i <= n; ++i) section.points.push_back({a * (2.0 * i / n - 1), a * (2.0 * j / n - 1)});
-    }
-    auto inner = [&](int i, int j) { return i + (n + 1) * j; };
-    for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) {
-            section.quads.push_back({inner(i, j), inner(i + 1, j), inner(i + 1, j + 1), inner(i, j + 1)});
-        }
-    }
-    // The square's boundary, counter-clockwise from (0, 0), and the circle points beyond it.
-    std::vector<int> rim;
-    for (int i = 0; i < n; ++i) rim.push_back(inner(i, 0));
-    for (int j = 0; j < n; ++j) rim.push_back(inner(n, j));
-    for (int i = n; i > 0; --i) rim.push_back(inner(i, n));
-    for (int j = n; j > 0; --j) rim.push_back(inner(0, j));
-    const int first_outer = static_cast<int>(section.points.size());
-    for (int k : rim) {
-        const auto [u, v] = section.points[k];
-        const double scale = tube_radius / std::hypot(u, v);
-        section.points.push_back({u * scale, v * scale});
-    }
-    const int m = static_cast<int>(rim.size());
-    for (int k = 0; k < m; ++k) {
-        const int k1 = (k + 1) % m;
-        section.quads.push_back({rim[k], first_outer + k, first_outer + k1, rim[k1]});
-    }
-    return section;
-}
-
-skelhex::HexMesh hex_mesh(int n_section, int n_along)
-{
-    const Section section = o_grid(n_section);
-    const int n = static_cast<int>(section.points.size());
-    skelhex::HexMesh mesh;
-    for (int i = 0; i <= n_along; ++i) {
-        for (const auto& [u, v] : section.points) mesh.points.push_back(tube_point(double(i) / n_along, u, v));
-    }
-    // (u, v, t) is right-handed, so a counter-clockwise section quad is a positive bottom face.
-    for (int i = 0; i < n_along; ++i) {
-        for (const auto& q : section.quads) {
-            const int b = i * n, t = (i + 1) * n;
-            mesh.hexes.push_back({b + q[0], b + q[1], b + q[2], b + q[3], t + q[0], t + q[1], t + q[2], t + q[3]});
-        }
-    }
-    return mesh;
 }
 
 }  // namespace
@@ -135,8 +103,7 @@ int main(int argc, char** argv)
     }
     const std::filesystem::path dir = argv[1];
     std::filesystem::create_directories(dir);
-    skelhex::write_tri_mesh(dir / "bent_tube.obj", surface(64, 96));
+    skelhex::write_tri_mesh(dir / "bent_tube.obj", surface(48, 64, 12));
     skelhex::write_skeleton(dir / "bent_tube.skel", skeleton(41));
-    skelhex::write_hex_mesh(dir / "bent_tube.mesh", hex_mesh(4, 24));
     return 0;
 }

@@ -28,10 +28,12 @@ add_dependencies(skelhex_tests skelhex_cli)
 skelhex_set_warnings(skelhex_tests)
 gtest_discover_tests(skelhex_tests DISCOVERY_TIMEOUT 60)
 
-# The README's main job, as a smoke test of the command line.
-add_test(NAME cli.quality_of_example
-  COMMAND skelhex_cli quality ${PROJECT_SOURCE_DIR}/examples/bent_tube.mesh
-          --surface ${PROJECT_SOURCE_DIR}/examples/bent_tube.obj --min-sj 0.2)
+# The README's main job, checked by hexcheck.
+add_test(NAME cli.mesh_of_example
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_and_check.sh $<TARGET_FILE:skelhex_cli>
+          ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/example
+          ${PROJECT_SOURCE_DIR}/examples/bent_tube.obj ${PROJECT_SOURCE_DIR}/examples/bent_tube.skel)
+set_tests_properties(cli.mesh_of_example PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli.version COMMAND skelhex_cli --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "skelhex [0-9]+\\.[0-9]+")
 add_test(NAME cli.bad_usage_exits_1
