@@ -1,6 +1,9 @@
 // Copyright (c) 2026 the skelhex authors
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <algorithm>
 #include <cmath>
+#include <iostream>
+#include <map>
 #include <numbers>
 #include <random>
 
@@ -8,10 +11,15 @@
 
 #include "fixtures.h"
 #include "skelhex/core/assignment.h"
+#include "skelhex/io/hex_mesh_io.h"
+#include "skelhex/io/skeleton_io.h"
+#include "skelhex/io/tri_mesh_io.h"
+#include "skelhex/mesh/surface_index.h"
 #include "skelhex/quality/hex_quality.h"
 #include "skelhex/quality/quality_report.h"
 #include "skelhex/stages/build_junction_block.h"
 #include "skelhex/stages/build_tubular_structure.h"
+#include "skelhex/stages/prepare_skeleton.h"
 #include "skelhex/stages/refine_structure.h"
 
 namespace skelhex {
@@ -68,10 +76,12 @@ std::vector<Vec3> random_directions(int n, std::mt19937_64& random, double min_s
 struct Verdict {
     bool ok = false;
     std::string why;
+    int max_valence = 4;  ///< of the interior edges
 };
 
-// Conforming, closed manifold boundary of the expected genus, every hex positive.
-Verdict check_structure(const TubularStructure& t, int cycles)
+// Conforming, closed manifold boundary of the expected genus, every hex positive, no interior
+// edge of valence above max_valence.
+Verdict check_structure(const TubularStructure& t, int cycles, int max_valence = 6)
 {
     const QualityReport r = evaluate_quality(t.mesh);
     std::ostringstream why;
@@ -81,21 +91,77 @@ Verdict check_structure(const TubularStructure& t, int cycles)
     if (r.n_components != 1) why << r.n_components << " components; ";
     if (r.n_inverted > 0) why << r.n_inverted << " inverted (min SJ " << r.min_sj << "); ";
     if (t.labels.size() != t.mesh.hexes.size()) why << "labels missing; ";
-    if (!r.irregular_interior_valence.empty() && r.irregular_interior_valence.rbegin()->first > 6) {
-        why << "interior edge of valence " << r.irregular_interior_valence.rbegin()->first << "; ";
+    for (const HexLabel& label : t.labels) {
+        if (label.level != t.level) {
+            why << "label of level " << label.level << " in a structure of level " << t.level << "; ";
+            break;
+        }
     }
-    return {why.str().empty(), why.str()};
+    const int valence = r.irregular_interior_valence.empty() ? 4 : r.irregular_interior_valence.rbegin()->first;
+    if (valence > max_valence) why << "interior edge of valence " << valence << "; ";
+    return {why.str().empty(), why.str(), valence};
 }
 
-void expect_valid(const Skeleton& s, const std::string& name)
+// Checks the structure and its refinement by two levels; returns the largest interior valence.
+int expect_valid(const Skeleton& s,
+                 const std::string& name,
+                 const TubularStructureOptions& options = {},
+                 int max_valence = 6)
 {
-    const TubularStructure coarse = build_tubular_structure(s);
-    const Verdict v0 = check_structure(coarse, skeleton_cycles(s));
+    const TubularStructure coarse = build_tubular_structure(s, options);
+    const Verdict v0 = check_structure(coarse, skeleton_cycles(s), max_valence);
     EXPECT_TRUE(v0.ok) << name << " coarse: " << v0.why;
     const TubularStructure fine = refine_structure(coarse, 2);
     EXPECT_EQ(fine.mesh.hexes.size(), 64 * coarse.mesh.hexes.size());
-    const Verdict v2 = check_structure(fine, skeleton_cycles(s));
+    EXPECT_EQ(fine.level, coarse.level + 2);
+    const Verdict v2 = check_structure(fine, skeleton_cycles(s), max_valence);
     EXPECT_TRUE(v2.ok) << name << " level 2: " << v2.why;
+    return v0.max_valence;
+}
+
+// Two loops through one junction at the origin.
+Skeleton figure_eight()
+{
+    Skeleton s{{Vec3::Zero()}, {1.0}, {}};
+    for (int side : {-1, 1}) {
+        int previous = 0;
+        const int n = 14;
+        for (int i = 1; i < n; ++i) {
+            const double phi = 2 * std::numbers::pi * i / n;
+            s.points.emplace_back(side * 4 * (1 - std::cos(phi)), 4 * std::sin(phi), 0);
+            s.radii.push_back(1.0);
+            const int id = static_cast<int>(s.points.size()) - 1;
+            s.edges.push_back({previous, id});
+            previous = id;
+        }
+        s.edges.push_back({previous, 0});
+    }
+    return s;
+}
+
+Skeleton two_junctions_joined_by_one_edge()
+{
+    Skeleton s{{Vec3::Zero(), Vec3(2.5, 0, 0)}, {1.0, 1.0}, {{0, 1}}};
+    for (const Vec3& d : {Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, -1)}) add_arm(s, 0, d, 6, 1.0);
+    for (const Vec3& d : {Vec3(1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, 1)}) add_arm(s, 1, d, 6, 1.0);
+    return s;
+}
+
+std::vector<Vec3> coplanar_directions(int n)
+{
+    std::vector<Vec3> dirs;
+    for (int i = 0; i < n; ++i) {
+        const double phi = 2 * std::numbers::pi * i / n;
+        dirs.emplace_back(std::cos(phi), std::sin(phi), 0);
+    }
+    return dirs;
+}
+
+std::vector<Vec3> hemisphere_directions(int n, std::mt19937_64& random)
+{
+    std::vector<Vec3> dirs = random_directions(n, random, 25);
+    for (Vec3& d : dirs) d.z() = std::abs(d.z()) + 0.2;
+    return dirs;
 }
 
 TEST(MinCostAssignment, matches_brute_force_on_random_matrices)
@@ -170,24 +236,13 @@ TEST(TubularStructure, stars_of_3_to_12_arms_are_valid)
 
 TEST(TubularStructure, coplanar_arms_are_valid)
 {
-    for (int n = 3; n <= 8; ++n) {
-        std::vector<Vec3> dirs;
-        for (int i = 0; i < n; ++i) {
-            const double phi = 2 * std::numbers::pi * i / n;
-            dirs.emplace_back(std::cos(phi), std::sin(phi), 0);
-        }
-        expect_valid(star(dirs), "coplanar " + std::to_string(n));
-    }
+    for (int n = 3; n <= 8; ++n) expect_valid(star(coplanar_directions(n)), "coplanar " + std::to_string(n));
 }
 
 TEST(TubularStructure, arms_in_one_hemisphere_are_valid)
 {
     std::mt19937_64 random(2);
-    for (int n = 3; n <= 8; ++n) {
-        std::vector<Vec3> dirs = random_directions(n, random, 25);
-        for (Vec3& d : dirs) d.z() = std::abs(d.z()) + 0.2;
-        expect_valid(star(dirs), "hemisphere " + std::to_string(n));
-    }
+    for (int n = 3; n <= 8; ++n) expect_valid(star(hemisphere_directions(n, random)), "hemisphere " + std::to_string(n));
 }
 
 TEST(TubularStructure, arms_20_degrees_apart_are_valid)
@@ -205,30 +260,12 @@ TEST(TubularStructure, ring_without_junction_has_genus_one)
 
 TEST(TubularStructure, figure_eight_has_genus_two)
 {
-    // Two loops through one junction at the origin.
-    Skeleton s{{Vec3::Zero()}, {1.0}, {}};
-    for (int side : {-1, 1}) {
-        int previous = 0;
-        const int n = 14;
-        for (int i = 1; i < n; ++i) {
-            const double phi = 2 * std::numbers::pi * i / n;
-            s.points.emplace_back(side * 4 * (1 - std::cos(phi)), 4 * std::sin(phi), 0);
-            s.radii.push_back(1.0);
-            const int id = static_cast<int>(s.points.size()) - 1;
-            s.edges.push_back({previous, id});
-            previous = id;
-        }
-        s.edges.push_back({previous, 0});
-    }
-    expect_valid(s, "figure eight");
+    expect_valid(figure_eight(), "figure eight");
 }
 
 TEST(TubularStructure, two_junctions_joined_by_one_edge_are_valid)
 {
-    Skeleton s{{Vec3::Zero(), Vec3(2.5, 0, 0)}, {1.0, 1.0}, {{0, 1}}};
-    for (const Vec3& d : {Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, -1)}) add_arm(s, 0, d, 6, 1.0);
-    for (const Vec3& d : {Vec3(1, 0, 0), Vec3(0, -1, 0), Vec3(0, 0, 1)}) add_arm(s, 1, d, 6, 1.0);
-    expect_valid(s, "two junctions");
+    expect_valid(two_junctions_joined_by_one_edge(), "two junctions");
 }
 
 TEST(TubularStructure, thousand_random_stars_are_valid)
@@ -248,6 +285,155 @@ TEST(TubularStructure, thousand_random_stars_are_valid)
         }
     }
     EXPECT_EQ(failures, 0) << "first: " << first;
+}
+
+// --- the contact-surface fallback (DESIGN 4.3), forced on every junction -------------------
+
+TubularStructureOptions forced_contact_surfaces()
+{
+    TubularStructureOptions options;
+    options.force_contact_surface = true;
+    return options;
+}
+
+std::vector<std::pair<std::string, Skeleton>> fallback_cases()
+{
+    std::vector<std::pair<std::string, Skeleton>> cases;
+    std::mt19937_64 random(1);
+    for (int n = 3; n <= 12; ++n) cases.emplace_back("star " + std::to_string(n), star(random_directions(n, random, 30)));
+    for (int n = 3; n <= 8; ++n) cases.emplace_back("coplanar " + std::to_string(n), star(coplanar_directions(n)));
+    std::mt19937_64 hemisphere(2);
+    for (int n = 3; n <= 8; ++n) cases.emplace_back("hemisphere " + std::to_string(n), star(hemisphere_directions(n, hemisphere)));
+    const double a = 20 * std::numbers::pi / 180;
+    cases.emplace_back("20 degrees", star({Vec3(1, 0, 0), Vec3(std::cos(a), std::sin(a), 0), Vec3(-1, 0, 0.2), Vec3(0, -1, 0)}));
+    cases.emplace_back("ring", ring(16, 5.0, 1.0));
+    cases.emplace_back("figure eight", figure_eight());
+    cases.emplace_back("two junctions", two_junctions_joined_by_one_edge());
+    return cases;
+}
+
+// hexcheck's verdict on the mesh (several components allowed): empty when valid.
+std::string hexcheck_problems(const HexMesh& mesh)
+{
+    const auto path = test::temp_dir() / "structures.mesh";
+    write_hex_mesh(path, mesh);
+    const auto result = test::run_command("/usr/bin/python3 '" + test::hexcheck()->string() + "' '" + path.string() + "' -q 2>&1");
+    return result.exit_code == 0 ? "" : "hexcheck exit " + std::to_string(result.exit_code) + ": " + result.output;
+}
+
+TEST(TubularStructureFallback, forced_contact_surfaces_are_valid_at_coarse_and_refined_levels)
+{
+    int max_valence = 0;
+    HexMesh all;  // every structure side by side, for one run of hexcheck
+    int n_cases = 0;
+    for (const auto& [name, s] : fallback_cases()) {
+        const TubularStructure t = build_tubular_structure(s, forced_contact_surfaces());
+        const int junctions = t.stats.n_junctions;
+        EXPECT_EQ(t.stats.n_fallback_junctions, junctions) << name;
+        EXPECT_EQ(t.stats.n_uncontained_junctions, 0) << name;
+        EXPECT_EQ(t.level, junctions > 0 ? 1 : 0) << name;
+        max_valence = std::max(max_valence, expect_valid(s, name, forced_contact_surfaces(), 64));
+        const Vec3 offset(100.0 * ++n_cases, 0, 0);
+        const int first = static_cast<int>(all.points.size());
+        for (const Vec3& p : t.mesh.points) all.points.push_back(p + offset);
+        for (auto hex : t.mesh.hexes) {
+            for (int& id : hex) id += first;
+            all.hexes.push_back(hex);
+        }
+    }
+    if (test::hexcheck()) {
+        EXPECT_EQ(hexcheck_problems(all), "");
+    }
+    std::cout << "max interior edge valence with forced contact surfaces: " << max_valence << "\n";
+}
+
+TEST(TubularStructureFallback, junction_hexes_are_labelled_with_their_junction)
+{
+    const Skeleton s = two_junctions_joined_by_one_edge();
+    const TubularStructure t = build_tubular_structure(s, forced_contact_surfaces());
+    // Four cone hexes per arc end at each junction: 4 arc ends each, the joining edge at both.
+    std::map<int, int> per_junction;
+    for (const HexLabel& label : t.labels) {
+        if (label.block != no_index) ++per_junction[label.block];
+        EXPECT_NE(label.arc, no_index);
+        EXPECT_EQ(label.level, 1);
+    }
+    EXPECT_EQ(per_junction, (std::map<int, int>{{0, 16}, {1, 16}}));
+    EXPECT_EQ(t.stats.n_block_hexes, 32);
+    // Every junction hex touches its junction centre.
+    for (size_t h = 0; h < t.labels.size(); ++h) {
+        if (t.labels[h].block == no_index) continue;
+        const Vec3& centre = s.points[t.labels[h].block];
+        bool touches = false;
+        for (int id : t.mesh.hexes[h]) touches = touches || (t.mesh.points[id] - centre).norm() < 1e-12;
+        EXPECT_TRUE(touches) << "hex " << h;
+    }
+}
+
+TEST(TubularStructureFallback, forced_contact_surfaces_on_random_stars_are_valid)
+{
+    std::mt19937_64 random(1000);
+    int failures = 0, max_valence = 0;
+    std::string first;
+    for (int trial = 0; trial < 300; ++trial) {
+        const int n = 3 + trial % 10;
+        const Skeleton s = star(random_directions(n, random, 20));
+        const Verdict v = check_structure(build_tubular_structure(s, forced_contact_surfaces()), 0, 64);
+        max_valence = std::max(max_valence, v.max_valence);
+        if (!v.ok) {
+            if (failures == 0) first = "trial " + std::to_string(trial) + " (" + std::to_string(n) + " arms): " + v.why;
+            ++failures;
+        }
+    }
+    std::cout << "forced contact surfaces on 300 random stars: " << failures << " failures, max interior valence "
+              << max_valence << "\n";
+    EXPECT_EQ(failures, 0) << "first: " << first;
+}
+
+TEST(TubularStructureFallback, default_blocks_need_no_fallback_on_the_shared_skeletons)
+{
+    const std::vector<std::pair<std::string, std::string>> models = {
+        {"skeletons/armadillo.skel", "surfaces/armadillo.obj"},
+        {"skeletons/big_buddy.skel", "surfaces/big_buddy.obj"},
+        {"skeletons/block.skel", "surfaces/derived/block_hexboundary.obj"},
+        {"skeletons/cactus.skel", "surfaces/cactus.obj"},
+        {"skeletons/dinopet.skel", "surfaces/dinopet.obj"},
+        {"skeletons/dinosaur.skel", "surfaces/dinosaur.obj"},
+        {"skeletons/santa_edited.skel", "surfaces/derived/santa_in_skel_frame.obj"},
+        {"synthetic/cone.skel", "synthetic/cone.obj"},
+        {"synthetic/humanoid.skel", "synthetic/humanoid.obj"},
+        {"synthetic/pretzel2.skel", "synthetic/pretzel2.obj"},
+        {"synthetic/star3.skel", "synthetic/star3.obj"},
+        {"synthetic/star4.skel", "synthetic/star4.obj"},
+        {"synthetic/star6.skel", "synthetic/star6.obj"},
+        {"synthetic/torus.skel", "synthetic/torus.obj"},
+        {"synthetic/tree3.skel", "synthetic/tree3.obj"},
+    };
+    int n_models = 0, n_junctions = 0, max_valence = 4;
+    for (const auto& [skeleton_file, surface_file] : models) {
+        const auto skeleton_path = test::shared_data(skeleton_file);
+        const auto surface_path = test::shared_data(surface_file);
+        if (!skeleton_path || !surface_path) continue;
+        const SurfaceIndex index(read_tri_mesh(*surface_path).mesh);
+        PreparedSkeleton prepared;
+        try {
+            prepared = prepare_skeleton(read_skeleton(*skeleton_path).skeleton, index);
+        } catch (const std::exception& e) {
+            std::cout << skeleton_file << " skipped, the skeleton stage refused it: " << e.what() << "\n";
+            continue;
+        }
+        const TubularStructure t = build_tubular_structure(prepared.skeleton);
+        EXPECT_EQ(t.stats.n_fallback_junctions, 0) << skeleton_file;
+        EXPECT_EQ(t.stats.n_uncontained_junctions, 0) << skeleton_file;
+        EXPECT_EQ(t.level, 0) << skeleton_file;
+        const QualityReport r = evaluate_quality(t.mesh);
+        if (!r.irregular_interior_valence.empty()) max_valence = std::max(max_valence, r.irregular_interior_valence.rbegin()->first);
+        ++n_models;
+        n_junctions += t.stats.n_junctions;
+    }
+    if (n_models == 0) GTEST_SKIP() << "shared data not found";
+    std::cout << n_models << " shared skeletons, " << n_junctions
+              << " junctions, all blocks; max interior valence " << max_valence << "\n";
 }
 
 }  // namespace

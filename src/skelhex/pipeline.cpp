@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "skelhex/pipeline.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include "skelhex/core/memory.h"
@@ -91,11 +92,14 @@ PipelineResult run_pipeline(const TriMesh& surface,
     r.coarse = build_tubular_structure(r.prepared.skeleton, options.structure);
     const TubularStructureStats& ts = r.coarse.stats;
     clock.done("tubular structure",
-               cat(r.coarse.mesh.hexes.size(), " hexes (", ts.n_junctions, " junction blocks, ",
-                   ts.n_refined_blocks, " refined, ", ts.n_uncontained_junctions, " uncontained)"));
+               cat(r.coarse.mesh.hexes.size(), " hexes (", ts.n_junctions, " junctions: ",
+                   ts.n_junctions - ts.n_fallback_junctions, " blocks, ", ts.n_refined_blocks, " refined, ",
+                   ts.n_fallback_junctions, " on the contact-surface fallback, ", ts.n_uncontained_junctions,
+                   " uncontained)"));
 
-    r.gridded = refine_structure(r.coarse, options.level);
-    clock.done("gridding", cat("level ", options.level, ": ", r.gridded.mesh.hexes.size(), " hexes"));
+    // A contact-surface junction comes already refined once (level 1).
+    r.gridded = refine_structure(r.coarse, std::max(0, options.level - r.coarse.level));
+    clock.done("gridding", cat("level ", r.gridded.level, ": ", r.gridded.mesh.hexes.size(), " hexes"));
 
     r.projected = project_to_surface(r.gridded.mesh, r.gridded.point_origin, surface, index,
                                      options.projection);

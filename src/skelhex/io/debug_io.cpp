@@ -63,6 +63,8 @@ std::string pipeline_stats_json(const PipelineResult& r)
     j["structure"] = {{"coarse_hexes", r.coarse.mesh.hexes.size()},
                       {"junctions", r.coarse.stats.n_junctions},
                       {"refined_blocks", r.coarse.stats.n_refined_blocks},
+                      {"fallback_junctions", r.coarse.stats.n_fallback_junctions},
+                      {"level", r.coarse.level},
                       {"uncontained_junctions", r.coarse.stats.n_uncontained_junctions},
                       {"max_twist_deg", r.coarse.stats.max_twist_deg}};
     return j.dump(2) + "\n";

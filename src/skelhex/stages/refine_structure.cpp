@@ -21,6 +21,7 @@ TubularStructure split_once(const TubularStructure& in)
     out.point_origin = in.point_origin;
     out.arcs = in.arcs;
     out.stats = in.stats;
+    out.level = in.level + 1;
     std::unordered_map<std::uint64_t, int> edge_points;
     std::map<std::array<int, 4>, int> face_points;
 
