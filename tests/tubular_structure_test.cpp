@@ -5,6 +5,7 @@
 #include <iostream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -388,6 +389,67 @@ TEST(TubularStructureFallback, forced_contact_surfaces_on_random_stars_are_valid
     std::cout << "forced contact surfaces on 300 random stars: " << failures << " failures, max interior valence "
               << max_valence << "\n";
     EXPECT_EQ(failures, 0) << "first: " << first;
+}
+
+// Dense junctions (13 to 25 arms 12 degrees apart) where some blocks cannot contain every arm.
+std::vector<std::vector<Vec3>> dense_junctions()
+{
+    std::mt19937_64 random(77);
+    std::vector<std::vector<Vec3>> junctions;
+    for (int trial = 0; trial < 120; ++trial) junctions.push_back(random_directions(13 + trial % 13, random, 12));
+    return junctions;
+}
+
+TEST(TubularStructureFallback, junctions_the_block_cannot_embed_use_the_contact_surface)
+{
+    int n_fallbacks = 0;
+    for (const std::vector<Vec3>& dirs : dense_junctions()) {
+        const Skeleton s = star(dirs);
+        const TubularStructure t = build_tubular_structure(s);
+        EXPECT_EQ(t.stats.n_uncontained_junctions, 0);
+        if (t.stats.n_fallback_junctions == 0) continue;
+        ++n_fallbacks;
+        EXPECT_EQ(t.level, 1);
+        const Verdict v = check_structure(t, 0, 64);
+        EXPECT_TRUE(v.ok) << dirs.size() << " arms: " << v.why;
+    }
+    EXPECT_GT(n_fallbacks, 0) << "no dense junction needed the fallback";
+    std::cout << n_fallbacks << " of " << dense_junctions().size() << " dense junctions on the contact surface\n";
+}
+
+// The first dense junction that needs the fallback, with one arm replaced by an arc (a direct
+// edge, or three edges) to a junction of three arms that keeps its block.
+std::optional<Skeleton> contact_junction_next_to_a_block(bool direct_edge)
+{
+    for (std::vector<Vec3> dirs : dense_junctions()) {
+        if (build_tubular_structure(star(dirs)).stats.n_fallback_junctions == 0) continue;
+        const Vec3 towards = dirs.back();
+        dirs.pop_back();
+        Skeleton s = direct_edge ? Skeleton{{Vec3::Zero(), 2.5 * towards}, {1.0, 1.0}, {{0, 1}}}
+                                 : Skeleton{{Vec3::Zero(), 4.0 * towards, 1.5 * towards, 2.75 * towards},
+                                            {1.0, 1.0, 1.0, 1.0},
+                                            {{0, 2}, {2, 3}, {3, 1}}};
+        for (const Vec3& d : dirs) add_arm(s, 0, d, 6, 1.0);
+        const Vec3 side = towards.cross(Vec3::UnitZ()).normalized();
+        for (const Vec3& d : {Vec3(towards), Vec3(towards + side), Vec3(towards - side)}) add_arm(s, 1, d.normalized(), 6, 1.0);
+        if (build_tubular_structure(s).stats.n_fallback_junctions == 1) return s;  // else the reduced junction fits a block
+    }
+    return std::nullopt;
+}
+
+TEST(TubularStructureFallback, a_contact_junction_and_a_block_in_one_structure_are_valid)
+{
+    for (bool direct_edge : {true, false}) {
+        const std::optional<Skeleton> s = contact_junction_next_to_a_block(direct_edge);
+        ASSERT_TRUE(s) << "no dense junction needed the fallback";
+        const std::string name = direct_edge ? "joined by one edge" : "joined by three edges";
+        const TubularStructure t = build_tubular_structure(*s);
+        EXPECT_EQ(t.stats.n_junctions, 2) << name;
+        expect_valid(*s, name, {}, 64);
+        if (test::hexcheck()) {
+            EXPECT_EQ(hexcheck_problems(t.mesh), "") << name;
+        }
+    }
 }
 
 TEST(TubularStructureFallback, default_blocks_need_no_fallback_on_the_shared_skeletons)

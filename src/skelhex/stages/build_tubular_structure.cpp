@@ -465,10 +465,11 @@ TubularStructure glue_contact_junctions(const TubularStructure& coarse,
         }
     }
     // Shape the glued hexes after the cone rather than the temporary points. The far face, when
-    // it is the section of a tube node (corners kept), becomes a scaled image of the cone face
+    // it is the section of a tube node (corners kept), becomes a similar image of the cone face
     // seen along the arc direction s, centre on the axis; the middle section is the cone face
-    // pushed along s halfway to it. Then every corner of the cone hexes has the sign of
-    // det(c_j, c_j+1, s) > 0, the containment of the arc, and the hexes above are tapered prisms.
+    // pushed along s onto a plane across s between the two. Then every corner of the cone hexes
+    // has the sign of det(c_j, c_j+1, s) > 0, the containment of the arc, and the hexes above
+    // are tapered prisms between nearly parallel faces.
     for (const ContactEnd& end : ends) {
         const std::array<int, 27> grid = refined_grid(fine.mesh, end.hex);
         const auto& nodes = fine.arcs[end.arc].nodes;
@@ -487,20 +488,35 @@ TubularStructure glue_contact_junctions(const TubularStructure& coarse,
             auto along = [&](int cell) {
                 return Vec3((fine.mesh.points[far(cell)] - axis).dot(arc_direction) * arc_direction);
             };
-            auto scale = [&](int cell) {
-                return lateral(fine.mesh.points[far(cell)], axis).norm() /
-                       std::max(1e-12, lateral(fine.mesh.points[cone(cell)], centre).norm());
-            };
             for (int side = 0; side < 4; ++side) {
+                // The similarity of the plane across s that takes the cone face's side to the far
+                // face's side, applied to the contact vertex between them.
                 const int a = corner_cells[side], b = corner_cells[(side + 1) % 4], mid = side_cells[side];
-                fine.mesh.points[far(mid)] = axis + along(mid) + 0.5 * (scale(a) + scale(b)) * lateral(fine.mesh.points[cone(mid)], centre);
+                const Vec3 cone_a = lateral(fine.mesh.points[cone(a)], centre);
+                const Vec3 cone_side = lateral(fine.mesh.points[cone(b)], centre) - cone_a;
+                const Vec3 offset = lateral(fine.mesh.points[cone(mid)], centre) - cone_a;
+                const double length2 = std::max(1e-24, cone_side.squaredNorm());
+                const double along_side = offset.dot(cone_side) / length2;
+                const double across_side = offset.dot(arc_direction.cross(cone_side)) / length2;
+                const Vec3 far_a = lateral(fine.mesh.points[far(a)], axis);
+                const Vec3 far_side = lateral(fine.mesh.points[far(b)], axis) - far_a;
+                fine.mesh.points[far(mid)] = axis + along(mid) + far_a + along_side * far_side +
+                                             across_side * arc_direction.cross(far_side);
             }
             fine.mesh.points[far(4)] = axis + along(4);
         }
+        double cone_top = -std::numeric_limits<double>::infinity(), far_bottom = -cone_top;
+        for (int cell = 0; cell < 9; ++cell) {
+            cone_top = std::max(cone_top, (fine.mesh.points[cone(cell)] - centre).dot(arc_direction));
+            far_bottom = std::min(far_bottom, (fine.mesh.points[far(cell)] - centre).dot(arc_direction));
+        }
+        const double height = (cone_top + far_bottom) / 2;
         for (int cell = 0; cell < 9; ++cell) {
             const int middle = grid[cell + 9];
             const Vec3& x = fine.mesh.points[cone(cell)];
-            fine.mesh.points[middle] = x + 0.5 * (fine.mesh.points[far(cell)] - x).dot(arc_direction) * arc_direction;
+            fine.mesh.points[middle] = height > cone_top
+                                           ? Vec3(centre + lateral(x, centre) + height * arc_direction)
+                                           : Vec3(x + 0.5 * (fine.mesh.points[far(cell)] - x).dot(arc_direction) * arc_direction);
             fine.point_origin[middle] = (fine.point_origin[cone(cell)] + fine.point_origin[far(cell)]) / 2;
         }
     }
