@@ -122,7 +122,8 @@ int run_skeleton(const SkeletonCommand& command)
     std::cout << "skeleton: " << st.n_nodes_before << " -> " << st.n_nodes_after << " nodes, "
               << st.n_radii_estimated << " radii estimated, " << st.n_nodes_moved_inside
               << " nodes moved inside, " << st.n_junctions_merged << " junctions merged, "
-              << st.n_twigs_removed << " twigs removed, " << skeleton_cycles(prepared.skeleton)
+              << st.n_twigs_removed << " twigs removed, " << st.n_tips_blunted << " tips blunted, "
+              << skeleton_cycles(prepared.skeleton)
               << " cycles\nwrote " << command.output << "\n";
     return exit_ok;
 }

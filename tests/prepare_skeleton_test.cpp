@@ -574,6 +574,31 @@ TEST(PrepareSkeleton, twig_removal_keeps_long_branches_and_stops_once_the_juncti
     EXPECT_EQ(remove_twigs(star(6)).n_changes, 0);
 }
 
+TEST(PrepareSkeleton, a_pointed_tip_is_cut_back_to_a_thick_enough_node_and_round_ends_stay)
+{
+    // A cylinder of radius 1 along z in [0, 10] whose last 3 units narrow to a sharp point.
+    Skeleton s;
+    for (int k = 0; k <= 26; ++k) {
+        const double z = 0.5 * k;
+        add_node(s, Vec3(0, 0, z), z <= 10 ? 1.0 : std::max(1e-3, (13 - z) / 6));
+        if (k > 0) s.edges.push_back({k - 1, k});
+    }
+    const CleanedSkeleton blunted = blunt_tips(s);
+    EXPECT_EQ(blunted.n_changes, 1);
+    // The new leaf is the first node (from the tip) whose radius reaches a quarter of its
+    // distance to the tip: none on the cone (r = d / 6), the cylinder's end at z = 10.
+    const Skeleton& b = blunted.skeleton;
+    ASSERT_EQ(b.points.size(), 21u);
+    EXPECT_NEAR(b.points.back().z(), 10.0, 1e-12);
+    EXPECT_EQ(count_valence(b, 1), 2);
+    // The base is a round end (radius 1 one unit inside the flat cap): it stays.
+    EXPECT_NEAR(b.points.front().z(), 0.0, 1e-12);
+    // Cylinders and stars have nothing to cut.
+    EXPECT_EQ(blunt_tips(axis_chain(0, 10, 20, 0.6)).n_changes, 0);
+    EXPECT_EQ(blunt_tips(star(6)).n_changes, 0);
+    EXPECT_EQ(blunt_tips(ring(3, 24, 0.5)).n_changes, 0);
+}
+
 TEST(PrepareSkeleton, crowded_samples_are_cleared_walking_away_from_a_junction)
 {
     // Junction r = 1 at the origin, one arm along x with samples every 0.25 (r = 1), two others.

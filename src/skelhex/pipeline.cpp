@@ -87,7 +87,8 @@ PipelineResult run_pipeline(const TriMesh& surface,
     const PrepareSkeletonStats& ps = r.prepared.stats;
     clock.done("skeleton", cat(ps.n_nodes_before, " -> ", ps.n_nodes_after, " nodes, ",
                                ps.n_nodes_moved_inside, " moved inside, ", ps.n_junctions_merged,
-                               " junctions merged, ", ps.n_twigs_removed, " twigs removed"));
+                               " junctions merged, ", ps.n_twigs_removed, " twigs removed, ",
+                               ps.n_tips_blunted, " tips blunted"));
 
     r.coarse = build_tubular_structure(r.prepared.skeleton, options.structure);
     const TubularStructureStats& ts = r.coarse.stats;
@@ -132,7 +133,9 @@ PipelineResult run_pipeline(const TriMesh& surface,
                            mean_edge_lengths(start), attraction, options.untangle);
     const UntangleStats& us = r.optimized.stats;
     clock.done("untangling", cat(us.n_inverted_before, " -> ", us.n_inverted_after,
-                                 " inverted, min SJ ", us.min_sj_after));
+                                 " inverted, min SJ ", us.min_sj_after, ", ", us.n_released_points,
+                                 " surface points released (up to ",
+                                 us.max_surface_distance_rel, " h off)"));
 
     r.quality = evaluate_quality(r.optimized.mesh, surface);
     clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));

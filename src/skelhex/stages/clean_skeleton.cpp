@@ -273,4 +273,35 @@ CleanedSkeleton enforce_junction_clearance(const Skeleton& skeleton, double clea
         [](int, int) { return true; });
 }
 
+CleanedSkeleton blunt_tips(const Skeleton& skeleton, double tip_factor)
+{
+    CleanedSkeleton result;
+    Skeleton s = skeleton;
+    const std::vector<int> valence = skeleton_valences(s);
+    std::vector<bool> removed(s.points.size(), false);
+    for (SkeletonArc arc : skeleton_arcs(s)) {
+        if (arc.is_cycle()) continue;
+        for (int side = 0; side < 2; ++side) {
+            if (side == 1) std::reverse(arc.nodes.begin(), arc.nodes.end());
+            const std::vector<int>& nodes = arc.nodes;
+            const int leaf = nodes.front();
+            // An arc between two leaves is blunted from one end only, so that a node stays.
+            if (valence[leaf] != 1 || nodes.size() < 3 || removed[leaf] || removed[nodes.back()]) continue;
+            const Vec3 ahead = (s.points[leaf] - s.points[nodes[1]]).normalized();
+            const Vec3 tip = s.points[leaf] + s.radii[leaf] * ahead;
+            size_t cut = 1;
+            while (cut + 1 < nodes.size() &&
+                   s.radii[nodes[cut]] < tip_factor * (s.points[nodes[cut]] - tip).norm()) {
+                ++cut;
+            }
+            if (cut == 1 || cut + 1 == nodes.size()) continue;
+            for (size_t k = 0; k < cut; ++k) removed[nodes[k]] = true;
+            ++result.n_changes;
+        }
+    }
+    s.edges = edges_avoiding(s, removed);
+    result.skeleton = detail::drop_isolated_nodes(s);
+    return result;
+}
+
 }  // namespace skelhex

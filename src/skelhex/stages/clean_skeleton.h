@@ -48,6 +48,15 @@ CleanedSkeleton clear_crowded_samples(const Skeleton& skeleton,
 /// |p_1 - p_j| >= clearance r_j: closer samples are deleted (the arc's far end never is).
 CleanedSkeleton enforce_junction_clearance(const Skeleton& skeleton, double clearance = 1.15);
 
+/// Operator 8 (new): blunts pointed tips. A skeleton may run into a sharp tip, its radius going
+/// to zero at the surface; the paper's resampling then splits without end toward it, and the
+/// tubes there are too thin to project. Walking from each leaf l toward its arc's other end, with
+/// T = p_l + r_l t the tip (t the arc direction at l): a node u is thick enough when
+/// r_u >= tip_factor |p_u - T|. When the leaf's neighbour is not (a round end, whose neighbours
+/// are, is left alone), the first node that is becomes the leaf and the samples beyond it go;
+/// nothing changes when no node is before the arc's other end. Applied once, before resampling.
+CleanedSkeleton blunt_tips(const Skeleton& skeleton, double tip_factor = 0.25);
+
 namespace detail {
 
 /// The skeleton without its nodes of valence 0, the others renumbered in increasing order.

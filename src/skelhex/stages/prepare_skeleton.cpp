@@ -68,8 +68,11 @@ PreparedSkeleton prepare_skeleton(const Skeleton& skeleton,
         stats.n_nodes_recentred += moved.n_recentred;
     }
 
-    // 3. Clean-up: merges and twigs to a common fixed point, then crowded samples.
+    // 3. Clean-up: pointed tips, merges and twigs to a common fixed point, then crowded samples.
     if (options.clean) {
+        const CleanedSkeleton blunted = blunt_tips(s, options.tip_factor);
+        s = blunted.skeleton;
+        stats.n_tips_blunted = blunted.n_changes;
         while (true) {
             const CleanedSkeleton merged = merge_close_junctions(s, options.merge_factor);
             const CleanedSkeleton pruned = remove_twigs(merged.skeleton, options.twig_factor);

@@ -23,6 +23,7 @@ struct PrepareSkeletonOptions {
                                    ///< see move_nodes_inside
     double merge_factor = 1.0;     ///< junctions closer than factor * (r_a + r_b) are merged
     double twig_factor = 1.0;      ///< a leaf closer than factor * r_j to its junction j is dropped
+    double tip_factor = 0.25;      ///< pointed tips are cut back to a node this thick (blunt_tips)
     double crowd_first_factor = 0.85;  ///< k of the first step of clear_crowded_samples
     double crowd_next_factor = 0.5;    ///< k of the next steps of clear_crowded_samples
     double clearance = 1.15;  ///< first sample of an arc at least clearance * r_junction away
@@ -39,6 +40,7 @@ struct PrepareSkeletonStats {
     int n_junctions_merged = 0;
     int n_merges_refused = 0;  ///< merges that would have collapsed a cycle
     int n_twigs_removed = 0;
+    int n_tips_blunted = 0;
     int n_samples_cleared = 0;       ///< crowded samples near junctions removed
     int n_samples_moved_inside = 0;  ///< resampled nodes outside the surface moved inside
     int n_samples_dropped = 0;       ///< resampled nodes outside that could not be moved

@@ -3,6 +3,7 @@
 #include "skelhex/stages/untangle.h"
 
 #include <algorithm>
+#include <numeric>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -793,6 +794,7 @@ UntangleResult Untangler::run()
         auto polish = [&](std::vector<double>& pos) {
             std::vector<double> q = hex_sjs(problem_.hexes, pos);
             const int n_moves =
+                polisher.run(pos, q, options_.polish_all_sweeps, 1.0) +
                 polisher.run(pos, q, options_.polish_iterations, options_.polish_fraction);
             return std::pair(summarise(q), n_moves);
         };
@@ -901,6 +903,9 @@ UntangleResult untangle(const HexMesh& mesh,
         for (size_t v = 0; v < n_points; ++v) locked[v] = locked[v] || held[v];
         UntangleResult r = Untangler(start, locked, target_size, &surface, held, options).run();
         add_work(work, r.stats);
+        for (size_t v = 0; v < n_points; ++v) {
+            r.stats.n_released_points += surface.on_surface[v] && !is_locked[v] && !held[v];
+        }
         return r;
     };
     auto finish = [&](UntangleResult r) {
@@ -910,6 +915,7 @@ UntangleResult untangle(const HexMesh& mesh,
         r.stats.min_sj_after = s.min_sj_after;
         r.stats.mean_sj_after = s.mean_sj_after;
         r.stats.max_surface_distance_rel = s.max_surface_distance_rel;
+        r.stats.n_released_points = s.n_released_points;
         r.stats.seconds = timer.seconds();
         return r;
     };
@@ -929,18 +935,20 @@ UntangleResult untangle(const HexMesh& mesh,
     work.n_inverted_before = best.stats.n_inverted_before;
     work.min_sj_before = best.stats.min_sj_before;
     work.min_sj_untangled = best.stats.min_sj_untangled;
+    bool any_released = false;
     for (int round = 0; round < options.release_rounds && best.stats.n_inverted_after > 0; ++round) {
         const std::vector<bool> near = near_inverted(best.mesh, release_rings << round);
-        for (size_t v = 0; v < n_points; ++v) held[v] = held[v] && !near[v];
+        for (size_t v = 0; v < n_points; ++v) {
+            any_released = any_released || (held[v] && near[v]);
+            held[v] = held[v] && !near[v];
+        }
         UntangleResult next = run(best.mesh, held);
         if (next.stats.n_inverted_after <= best.stats.n_inverted_after) best = std::move(next);
     }
-    if (best.stats.n_inverted_after == 0) return finish(std::move(best));
-
-    // Last resort: every surface point free and attracted, then snapped and held once more.
-    UntangleResult free_run = run(mesh, std::vector<bool>(n_points, false));
-    if (free_run.stats.n_inverted_after < best.stats.n_inverted_after) best = std::move(free_run);
-    if (options.final_projection) {
+    // Released points end near S, not on it: snap them and hold every surface point once more,
+    // kept unless it leaves more hexes inverted.
+    auto snap_and_hold = [&]() {
+        if (!options.final_projection) return;
         HexMesh projected = best.mesh;
         for (size_t v = 0; v < n_points; ++v) {
             held[v] = surface.on_surface[v] && !is_locked[v];
@@ -948,7 +956,49 @@ UntangleResult untangle(const HexMesh& mesh,
         }
         UntangleResult held_run = run(projected, held);
         if (held_run.stats.n_inverted_after <= best.stats.n_inverted_after) best = std::move(held_run);
+    };
+    // Failing that, the released points are snapped onto S one by one where that lowers no hex
+    // below the minimum scaled Jacobian: all at once, then those of the hexes that got worse go
+    // back, until none does.
+    auto snap_where_harmless = [&]() {
+        const HexMesh& from = best.mesh;
+        const double floor = best.stats.min_sj_after;
+        HexMesh moved = from;
+        std::vector<bool> pending(n_points, false);
+        for (size_t v = 0; v < n_points; ++v) {
+            pending[v] = surface.on_surface[v] && !is_locked[v];
+            if (pending[v]) moved.points[v] = surface.closest_on_surface(from.points[v]).point;
+        }
+        while (true) {
+            const std::vector<double> sj = scaled_jacobians(moved);
+            bool reverted = false;
+            for (size_t h = 0; h < sj.size(); ++h) {
+                if (sj[h] >= floor) continue;
+                for (int v : moved.hexes[h]) {
+                    if (!pending[v]) continue;
+                    pending[v] = false;
+                    moved.points[v] = from.points[v];
+                    reverted = true;
+                }
+            }
+            if (!reverted) {
+                best.mesh = std::move(moved);
+                best.stats.min_sj_after = *std::min_element(sj.begin(), sj.end());
+                best.stats.mean_sj_after = std::accumulate(sj.begin(), sj.end(), 0.0) / sj.size();
+                return;
+            }
+        }
+    };
+    if (best.stats.n_inverted_after == 0) {
+        if (any_released) snap_and_hold();
+        if (best.stats.n_released_points > 0) snap_where_harmless();
+        return finish(std::move(best));
     }
+
+    // Last resort: every surface point free and attracted, then snapped and held.
+    UntangleResult free_run = run(mesh, std::vector<bool>(n_points, false));
+    if (free_run.stats.n_inverted_after < best.stats.n_inverted_after) best = std::move(free_run);
+    snap_and_hold();
     return finish(std::move(best));
 }
 

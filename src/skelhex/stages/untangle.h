@@ -45,7 +45,9 @@ struct UntangleOptions {
     double energy_tol = 1e-5;        ///< or when the energy fell by less than this fraction per
                                      ///< iteration over the last 10 iterations
     int smooth_iterations = 2;       ///< outer iterations at ε = 1e-10 after untangling
-    int polish_iterations = 8;       ///< sweeps of the local max-min scaled Jacobian vertex update
+    int polish_all_sweeps = 2;       ///< sweeps of the local max-min scaled Jacobian vertex update
+                                     ///< over every hex (raises the mean), then
+    int polish_iterations = 8;       ///< sweeps of it over the worst hexes (raises the minimum)
     double polish_fraction = 0.01;   ///< fraction of the hexes, worst first, whose free points a
                                      ///< sweep moves (at least one hex)
     double surface_normal_weight = 100;  ///< w of SurfaceAttraction
@@ -72,6 +74,7 @@ struct UntangleStats {
     double min_sj_after = 0;
     double mean_sj_after = 0;
     double max_surface_distance_rel = 0;  ///< surface mode: max |x − π| / h over on-surface points
+    int n_released_points = 0;  ///< surface mode: on-surface points not held on S in the result
     double seconds = 0;
 };
 
