@@ -15,12 +15,14 @@
 #include "skelhex/io/hex_mesh_io.h"
 #include "skelhex/io/skeleton_io.h"
 #include "skelhex/io/tri_mesh_io.h"
+#include "skelhex/mesh/hex_topology.h"
 #include "skelhex/mesh/surface_index.h"
 #include "skelhex/quality/hex_quality.h"
 #include "skelhex/quality/quality_report.h"
 #include "skelhex/stages/build_junction_block.h"
 #include "skelhex/stages/build_tubular_structure.h"
 #include "skelhex/stages/prepare_skeleton.h"
+#include "skelhex/stages/pillow.h"
 #include "skelhex/stages/refine_structure.h"
 
 namespace skelhex {
@@ -452,7 +454,7 @@ TEST(TubularStructureFallback, a_contact_junction_and_a_block_in_one_structure_a
     }
 }
 
-TEST(TubularStructureFallback, default_blocks_need_no_fallback_on_the_shared_skeletons)
+TEST(TubularStructure, every_shared_skeleton_gives_a_valid_structure_of_blocks)
 {
     const std::vector<std::pair<std::string, std::string>> models = {
         {"skeletons/armadillo.skel", "surfaces/armadillo.obj"},
@@ -471,31 +473,57 @@ TEST(TubularStructureFallback, default_blocks_need_no_fallback_on_the_shared_ske
         {"synthetic/torus.skel", "synthetic/torus.obj"},
         {"synthetic/tree3.skel", "synthetic/tree3.obj"},
     };
-    int n_models = 0, n_junctions = 0, max_valence = 4;
+    int n_models = 0, n_junctions = 0;
+    // valence -> edges, over the real models
+    std::map<int, long> interior_valences, boundary_valences, pillowed_valences;
+    HexMesh all;                            // every gridded structure side by side, for hexcheck
     for (const auto& [skeleton_file, surface_file] : models) {
         const auto skeleton_path = test::shared_data(skeleton_file);
         const auto surface_path = test::shared_data(surface_file);
         if (!skeleton_path || !surface_path) continue;
         const SurfaceIndex index(read_tri_mesh(*surface_path).mesh);
-        PreparedSkeleton prepared;
-        try {
-            prepared = prepare_skeleton(read_skeleton(*skeleton_path).skeleton, index);
-        } catch (const std::exception& e) {
-            std::cout << skeleton_file << " skipped, the skeleton stage refused it: " << e.what() << "\n";
-            continue;
+        const Skeleton s = prepare_skeleton(read_skeleton(*skeleton_path).skeleton, index).skeleton;
+        const TubularStructure coarse = build_tubular_structure(s);
+        EXPECT_EQ(coarse.stats.n_fallback_junctions, 0) << skeleton_file;
+        EXPECT_EQ(coarse.stats.n_uncontained_junctions, 0) << skeleton_file;
+        EXPECT_EQ(coarse.level, 0) << skeleton_file;
+        const Verdict v0 = check_structure(coarse, skeleton_cycles(s));
+        EXPECT_TRUE(v0.ok) << skeleton_file << " coarse: " << v0.why;
+        const TubularStructure fine = refine_structure(coarse, 2);
+        const Verdict v2 = check_structure(fine, skeleton_cycles(s));
+        EXPECT_TRUE(v2.ok) << skeleton_file << " level 2: " << v2.why;
+        if (skeleton_file.starts_with("skeletons/")) {
+            const EdgeValences valences = edge_valences(fine.mesh, build_topology(fine.mesh).boundary);
+            for (int valence : valences.interior) ++interior_valences[valence];
+            for (int valence : valences.boundary) ++boundary_valences[valence];
+            // The padding layer makes every boundary edge interior (paper Sec. 6).
+            const HexMesh padded = pillow(fine.mesh).mesh;
+            const EdgeValences after = edge_valences(padded, build_topology(padded).boundary);
+            for (int valence : after.interior) ++pillowed_valences[valence];
         }
-        const TubularStructure t = build_tubular_structure(prepared.skeleton);
-        EXPECT_EQ(t.stats.n_fallback_junctions, 0) << skeleton_file;
-        EXPECT_EQ(t.stats.n_uncontained_junctions, 0) << skeleton_file;
-        EXPECT_EQ(t.level, 0) << skeleton_file;
-        const QualityReport r = evaluate_quality(t.mesh);
-        if (!r.irregular_interior_valence.empty()) max_valence = std::max(max_valence, r.irregular_interior_valence.rbegin()->first);
-        ++n_models;
-        n_junctions += t.stats.n_junctions;
+        const Vec3 offset(1000.0 * ++n_models, 0, 0);
+        const int first = static_cast<int>(all.points.size());
+        for (const Vec3& p : fine.mesh.points) all.points.push_back(p + offset);
+        for (auto hex : fine.mesh.hexes) {
+            for (int& id : hex) id += first;
+            all.hexes.push_back(hex);
+        }
+        n_junctions += coarse.stats.n_junctions;
     }
     if (n_models == 0) GTEST_SKIP() << "shared data not found";
-    std::cout << n_models << " shared skeletons, " << n_junctions
-              << " junctions, all blocks; max interior valence " << max_valence << "\n";
+    if (test::hexcheck()) EXPECT_EQ(hexcheck_problems(all), "");
+    EXPECT_LE(interior_valences.rbegin()->first, 6);
+    EXPECT_LE(pillowed_valences.rbegin()->first, 6);
+    std::cout << n_models << " shared skeletons, " << n_junctions << " junctions, all blocks.\n"
+              << "edge valences of the 7 real structures at level 2 (valence: edges):\n";
+    auto print = [](const char* what, const std::map<int, long>& histogram) {
+        std::cout << "  " << what << ":";
+        for (const auto& [valence, count] : histogram) std::cout << " " << valence << ": " << count;
+        std::cout << "\n";
+    };
+    print("interior", interior_valences);
+    print("boundary", boundary_valences);
+    print("interior after pillowing", pillowed_valences);
 }
 
 }  // namespace
