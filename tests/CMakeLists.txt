@@ -39,12 +39,35 @@ set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "skelhex [0-
 add_test(NAME cli.bad_usage_exits_1
   COMMAND sh -c "\"$<TARGET_FILE:skelhex_cli>\" quality --no-such-flag; test $? -eq 1")
 
-# End-to-end runs on the real models of ../shared/data, checked by hexcheck (label: models).
+# End-to-end runs on every model of ../shared/data, each output checked by hexcheck against its
+# surface (label: models): the real (surface, skeleton) pairs, the synthetic shapes, and two
+# surfaces through automatic skeleton extraction.
 set(SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data)
-foreach(model cactus dinopet big_buddy)
-  add_test(NAME models.mesh_${model}
+set(MODEL_CASES
+  "armadillo|surfaces/armadillo.obj|skeletons/armadillo.skel"
+  "big_buddy|surfaces/big_buddy.obj|skeletons/big_buddy.skel"
+  "block|surfaces/derived/block_hexboundary.obj|skeletons/block.skel"
+  "cactus|surfaces/cactus.obj|skeletons/cactus.skel"
+  "dinopet|surfaces/dinopet.obj|skeletons/dinopet.skel"
+  "dinosaur|surfaces/dinosaur.obj|skeletons/dinosaur.skel"
+  "santa|surfaces/derived/santa_in_skel_frame.obj|skeletons/santa_edited.skel"
+  "rockerarm|surfaces/rockerarm.obj|"
+  "clef|surfaces/derived/clef_hexboundary.obj|")
+foreach(shape cone humanoid pretzel2 star3 star4 star6 torus tree3)
+  list(APPEND MODEL_CASES "${shape}|synthetic/${shape}.obj|synthetic/${shape}.skel")
+endforeach()
+foreach(case ${MODEL_CASES})
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 name)
+  list(GET fields 1 surface)
+  list(GET fields 2 skeleton)
+  set(skeleton_arg "")
+  if(skeleton)
+    set(skeleton_arg ${SHARED_DATA}/${skeleton})
+  endif()
+  add_test(NAME models.mesh_${name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_and_check.sh $<TARGET_FILE:skelhex_cli>
             ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/models
-            ${SHARED_DATA}/surfaces/${model}.obj ${SHARED_DATA}/skeletons/${model}.skel)
-  set_tests_properties(models.mesh_${model} PROPERTIES LABELS models SKIP_RETURN_CODE 77 TIMEOUT 300)
+            ${SHARED_DATA}/${surface} ${skeleton_arg})
+  set_tests_properties(models.mesh_${name} PROPERTIES LABELS models SKIP_RETURN_CODE 77 TIMEOUT 600)
 endforeach()
