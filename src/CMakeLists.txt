@@ -21,6 +21,7 @@ add_library(skelhex
   skelhex/stages/build_junction_block.cpp
   skelhex/stages/build_tubular_structure.cpp
   skelhex/stages/clean_skeleton.cpp
+  skelhex/stages/cone_templates.cpp
   skelhex/stages/contact_surface.cpp
   skelhex/stages/extract_skeleton.cpp
   skelhex/stages/move_nodes_inside.cpp

@@ -1,6 +1,7 @@
 include(GoogleTest)
 
 add_executable(skelhex_tests
+  cone_templates_test.cpp
   contact_surface_test.cpp
   extract_skeleton_test.cpp
   fixtures.cpp
