@@ -31,6 +31,7 @@ add_library(skelhex
   skelhex/stages/refine_structure.cpp
   skelhex/stages/resample_skeleton.cpp
   skelhex/stages/smooth_interior.cpp
+  skelhex/stages/split_levels.cpp
   skelhex/stages/terminal_cubes.cpp
   skelhex/stages/untangle.cpp
 )

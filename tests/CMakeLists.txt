@@ -10,6 +10,7 @@ add_executable(skelhex_tests
   hostile_input_test.cpp
   skeleton_io_test.cpp
   skeleton_check_test.cpp
+  split_levels_test.cpp
   pillow_test.cpp
   prepare_skeleton_test.cpp
   surface_repair_test.cpp
