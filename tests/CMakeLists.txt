@@ -3,6 +3,7 @@ include(GoogleTest)
 add_executable(skelhex_tests
   cone_templates_test.cpp
   contact_surface_test.cpp
+  detect_cones_test.cpp
   extract_skeleton_test.cpp
   fixtures.cpp
   hex_mesh_io_test.cpp
