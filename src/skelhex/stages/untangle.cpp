@@ -844,13 +844,14 @@ void add_work(UntangleStats& total, const UntangleStats& run)
     total.n_polish_moves += run.n_polish_moves;
 }
 
-/// The points of the inverted hexes and of the hexes within `rings` rings of them.
-std::vector<bool> near_inverted(const HexMesh& mesh, int rings)
+/// The points of the hexes of scaled Jacobian <= threshold and of the hexes within `rings`
+/// rings of them.
+std::vector<bool> near_poor(const HexMesh& mesh, int rings, double threshold)
 {
     std::vector<bool> near(mesh.points.size(), false);
     const std::vector<double> sj = scaled_jacobians(mesh);
     for (size_t h = 0; h < mesh.hexes.size(); ++h) {
-        if (sj[h] > 0) continue;
+        if (sj[h] > threshold) continue;
         for (int v : mesh.hexes[h]) near[v] = true;
     }
     for (int ring = 0; ring < rings; ++ring) {
@@ -937,7 +938,7 @@ UntangleResult untangle(const HexMesh& mesh,
     work.min_sj_untangled = best.stats.min_sj_untangled;
     bool any_released = false;
     for (int round = 0; round < options.release_rounds && best.stats.n_inverted_after > 0; ++round) {
-        const std::vector<bool> near = near_inverted(best.mesh, release_rings << round);
+        const std::vector<bool> near = near_poor(best.mesh, release_rings << round, 0);
         for (size_t v = 0; v < n_points; ++v) {
             any_released = any_released || (held[v] && near[v]);
             held[v] = held[v] && !near[v];
@@ -960,9 +961,9 @@ UntangleResult untangle(const HexMesh& mesh,
     // Failing that, the released points are snapped onto S one by one where that lowers no hex
     // below the minimum scaled Jacobian: all at once, then those of the hexes that got worse go
     // back, until none does.
-    auto snap_where_harmless = [&]() {
-        const HexMesh& from = best.mesh;
-        const double floor = best.stats.min_sj_after;
+    auto snap_where_harmless = [&](UntangleResult& r) {
+        const HexMesh& from = r.mesh;
+        const double floor = r.stats.min_sj_after;
         HexMesh moved = from;
         std::vector<bool> pending(n_points, false);
         for (size_t v = 0; v < n_points; ++v) {
@@ -982,16 +983,28 @@ UntangleResult untangle(const HexMesh& mesh,
                 }
             }
             if (!reverted) {
-                best.mesh = std::move(moved);
-                best.stats.min_sj_after = *std::min_element(sj.begin(), sj.end());
-                best.stats.mean_sj_after = std::accumulate(sj.begin(), sj.end(), 0.0) / sj.size();
+                r.mesh = std::move(moved);
+                r.stats.min_sj_after = *std::min_element(sj.begin(), sj.end());
+                r.stats.mean_sj_after = std::accumulate(sj.begin(), sj.end(), 0.0) / sj.size();
                 return;
             }
         }
     };
     if (best.stats.n_inverted_after == 0) {
         if (any_released) snap_and_hold();
-        if (best.stats.n_released_points > 0) snap_where_harmless();
+        if (best.stats.n_released_points > 0) snap_where_harmless(best);
+        // A valid mesh whose worst hexes are poor: release the surface around them once (more
+        // rounds raise the minimum little and cost the fit to S).
+        if (best.stats.min_sj_after < options.release_below_sj) {
+            std::vector<bool> freer = held;
+            const std::vector<bool> near = near_poor(best.mesh, release_rings, options.release_below_sj);
+            for (size_t v = 0; v < n_points; ++v) freer[v] = freer[v] && !near[v];
+            UntangleResult next = run(best.mesh, freer);
+            if (next.stats.n_inverted_after == 0) snap_where_harmless(next);
+            if (next.stats.n_inverted_after == 0 && next.stats.min_sj_after > best.stats.min_sj_after) {
+                best = std::move(next);
+            }
+        }
         return finish(std::move(best));
     }
 

@@ -54,6 +54,9 @@ struct UntangleOptions {
     double surface_tangent_weight = 1;   ///< w_t of SurfaceAttraction
     int release_rounds = 3;  ///< surface mode: the on-surface points start held on S; each
                              ///< round releases those near the hexes still inverted (2, 4, 8 rings)
+    double release_below_sj = 0.2;  ///< surface mode: a valid result whose minimum scaled Jacobian
+                                    ///< is below this gets one more run with the surface points
+                                    ///< near its poor hexes released (kept if the minimum rises)
     bool final_projection = true;  ///< surface mode, when the releases fail and every on-surface
                                    ///< point was freed: snap them onto S and re-run with them held
                                    ///< (kept unless it leaves more hexes inverted)
