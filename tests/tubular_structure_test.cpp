@@ -324,11 +324,38 @@ std::string hexcheck_problems(const HexMesh& mesh)
     return result.exit_code == 0 ? "" : "hexcheck exit " + std::to_string(result.exit_code) + ": " + result.output;
 }
 
+// Appends `mesh` to `all`, moved along x so that the meshes do not touch.
+void append_apart(HexMesh& all, const HexMesh& mesh, double spacing)
+{
+    double right = -INFINITY;
+    for (const Vec3& p : all.points) right = std::max(right, p.x());
+    double left = INFINITY;
+    for (const Vec3& p : mesh.points) left = std::min(left, p.x());
+    const Vec3 offset(all.points.empty() ? 0.0 : right + spacing - left, 0, 0);
+    const int first = static_cast<int>(all.points.size());
+    for (const Vec3& p : mesh.points) all.points.push_back(p + offset);
+    for (auto hex : mesh.hexes) {
+        for (int& id : hex) id += first;
+        all.hexes.push_back(hex);
+    }
+}
+
+TEST(TubularStructure, named_cases_pass_hexcheck_coarse_and_at_level_2)
+{
+    if (!test::hexcheck()) GTEST_SKIP() << "hexcheck not available";
+    HexMesh all;
+    for (const auto& [name, s] : fallback_cases()) {
+        const TubularStructure coarse = build_tubular_structure(s);
+        append_apart(all, coarse.mesh, 10);
+        append_apart(all, refine_structure(coarse, 2).mesh, 10);
+    }
+    EXPECT_EQ(hexcheck_problems(all), "");
+}
+
 TEST(TubularStructureFallback, forced_contact_surfaces_are_valid_at_coarse_and_refined_levels)
 {
     int max_valence = 0;
     HexMesh all;  // every structure side by side, for one run of hexcheck
-    int n_cases = 0;
     for (const auto& [name, s] : fallback_cases()) {
         const TubularStructure t = build_tubular_structure(s, forced_contact_surfaces());
         const int junctions = t.stats.n_junctions;
@@ -336,13 +363,7 @@ TEST(TubularStructureFallback, forced_contact_surfaces_are_valid_at_coarse_and_r
         EXPECT_EQ(t.stats.n_uncontained_junctions, 0) << name;
         EXPECT_EQ(t.level, junctions > 0 ? 1 : 0) << name;
         max_valence = std::max(max_valence, expect_valid(s, name, forced_contact_surfaces(), 64));
-        const Vec3 offset(100.0 * ++n_cases, 0, 0);
-        const int first = static_cast<int>(all.points.size());
-        for (const Vec3& p : t.mesh.points) all.points.push_back(p + offset);
-        for (auto hex : t.mesh.hexes) {
-            for (int& id : hex) id += first;
-            all.hexes.push_back(hex);
-        }
+        append_apart(all, t.mesh, 10);
     }
     if (test::hexcheck()) {
         EXPECT_EQ(hexcheck_problems(all), "");
@@ -501,17 +522,14 @@ TEST(TubularStructure, every_shared_skeleton_gives_a_valid_structure_of_blocks)
             const EdgeValences after = edge_valences(padded, build_topology(padded).boundary);
             for (int valence : after.interior) ++pillowed_valences[valence];
         }
-        const Vec3 offset(1000.0 * ++n_models, 0, 0);
-        const int first = static_cast<int>(all.points.size());
-        for (const Vec3& p : fine.mesh.points) all.points.push_back(p + offset);
-        for (auto hex : fine.mesh.hexes) {
-            for (int& id : hex) id += first;
-            all.hexes.push_back(hex);
-        }
+        append_apart(all, fine.mesh, 1);
+        ++n_models;
         n_junctions += coarse.stats.n_junctions;
     }
     if (n_models == 0) GTEST_SKIP() << "shared data not found";
-    if (test::hexcheck()) EXPECT_EQ(hexcheck_problems(all), "");
+    if (test::hexcheck()) {
+        EXPECT_EQ(hexcheck_problems(all), "");
+    }
     EXPECT_LE(interior_valences.rbegin()->first, 6);
     EXPECT_LE(pillowed_valences.rbegin()->first, 6);
     std::cout << n_models << " shared skeletons, " << n_junctions << " junctions, all blocks.\n"
