@@ -25,6 +25,7 @@ add_library(skelhex
   skelhex/stages/contact_surface.cpp
   skelhex/stages/detect_cones.cpp
   skelhex/stages/extract_skeleton.cpp
+  skelhex/stages/grade_structure.cpp
   skelhex/stages/move_nodes_inside.cpp
   skelhex/stages/pillow.cpp
   skelhex/stages/prepare_skeleton.cpp

@@ -6,6 +6,7 @@ add_executable(skelhex_tests
   detect_cones_test.cpp
   extract_skeleton_test.cpp
   fixtures.cpp
+  grade_structure_test.cpp
   hex_mesh_io_test.cpp
   hex_quality_test.cpp
   hostile_input_test.cpp
