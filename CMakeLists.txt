@@ -23,6 +23,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL 5.5 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(TBB REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(app)

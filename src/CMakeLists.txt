@@ -2,6 +2,7 @@ add_library(skelhex
   skelhex/core/assert.cpp
   skelhex/core/assignment.cpp
   skelhex/core/memory.cpp
+  skelhex/core/parallel.cpp
   skelhex/io/atomic_file.cpp
   skelhex/io/debug_io.cpp
   skelhex/io/hex_mesh_io.cpp
@@ -40,6 +41,6 @@ add_library(skelhex
 add_library(skelhex::skelhex ALIAS skelhex)
 target_include_directories(skelhex PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(skelhex PUBLIC cxx_std_20)
-target_link_libraries(skelhex PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json)
+target_link_libraries(skelhex PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json TBB::tbb)
 target_compile_definitions(skelhex PRIVATE SKELHEX_VERSION="${PROJECT_VERSION}")
 skelhex_set_warnings(skelhex)

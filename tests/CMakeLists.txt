@@ -19,6 +19,7 @@ add_executable(skelhex_tests
   tri_mesh_io_test.cpp
   tubular_structure_test.cpp
   surface_index_test.cpp
+  threads_test.cpp
   untangle_test.cpp
 )
 target_link_libraries(skelhex_tests PRIVATE skelhex::skelhex GTest::gtest_main)

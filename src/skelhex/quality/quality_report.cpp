@@ -3,7 +3,9 @@
 #include "skelhex/quality/quality_report.h"
 
 #include <algorithm>
+#include <vector>
 
+#include "skelhex/core/parallel.h"
 #include "skelhex/quality/hex_quality.h"
 
 namespace skelhex {
@@ -18,22 +20,32 @@ int histogram_bin(double sj)
     return i + 1;
 }
 
-}  // namespace
+// The scaled Jacobian of every hex, in parallel; the reductions stay serial, in hex order.
+std::vector<HexJacobian> hex_jacobians(const HexMesh& mesh)
+{
+    std::vector<HexJacobian> jacobians(mesh.hexes.size());
+    parallel_for(mesh.hexes.size(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t h = begin; h < end; ++h) {
+            std::array<Vec3, 8> p;
+            for (int i = 0; i < 8; ++i) p[i] = mesh.points[mesh.hexes[h][i]];
+            jacobians[h] = scaled_jacobian(p);
+        }
+    });
+    return jacobians;
+}
 
-QualityReport evaluate_quality(const HexMesh& mesh)
+QualityReport quality_of(const HexMesh& mesh, const HexTopology& topology)
 {
     QualityReport report;
     report.n_points = static_cast<int>(mesh.points.size());
     report.n_hexes = static_cast<int>(mesh.hexes.size());
 
+    const std::vector<HexJacobian> jacobians = hex_jacobians(mesh);
     double sum = 0;
     report.min_sj = mesh.hexes.empty() ? 0 : 2;
     report.max_sj = mesh.hexes.empty() ? 0 : -2;
-    for (size_t h = 0; h < mesh.hexes.size(); ++h) {
-        std::array<Vec3, 8> p;
-        for (int i = 0; i < 8; ++i) p[i] = mesh.points[mesh.hexes[h][i]];
-        const HexJacobian jacobian = scaled_jacobian(p);
-        const double sj = jacobian.scaled;
+    for (size_t h = 0; h < jacobians.size(); ++h) {
+        const double sj = jacobians[h].scaled;
         sum += sj;
         if (sj < report.min_sj) {
             report.min_sj = sj;
@@ -41,12 +53,11 @@ QualityReport evaluate_quality(const HexMesh& mesh)
         }
         report.max_sj = std::max(report.max_sj, sj);
         report.n_inverted += sj <= 0;
-        report.n_degenerate += jacobian.is_degenerate;
+        report.n_degenerate += jacobians[h].is_degenerate;
         ++report.sj_histogram[histogram_bin(sj)];
     }
     if (!mesh.hexes.empty()) report.mean_sj = sum / static_cast<double>(mesh.hexes.size());
 
-    const HexTopology topology = build_topology(mesh);
     report.n_components = hex_components(topology);
     report.n_interior_faces = topology.n_interior_faces;
     report.n_nonmanifold_faces = topology.n_nonmanifold_faces;
@@ -63,12 +74,19 @@ QualityReport evaluate_quality(const HexMesh& mesh)
     return report;
 }
 
+}  // namespace
+
+QualityReport evaluate_quality(const HexMesh& mesh)
+{
+    return quality_of(mesh, build_topology(mesh));
+}
+
 QualityReport evaluate_quality(const HexMesh& mesh,
                                const TriMesh& surface,
                                const SurfaceDistanceOptions& options)
 {
-    QualityReport report = evaluate_quality(mesh);
     const HexTopology topology = build_topology(mesh);
+    QualityReport report = quality_of(mesh, topology);
     report.distance = surface_distance(boundary_triangles(mesh, topology.boundary), surface, options);
     return report;
 }

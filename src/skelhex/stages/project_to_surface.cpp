@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 
+#include "skelhex/core/parallel.h"
 #include "skelhex/mesh/hex_topology.h"
 #include "skelhex/mesh/surface_index.h"
 
@@ -72,22 +74,14 @@ public:
     // Rays from the skeleton, closest point where a ray fails. Returns the number of fallbacks.
     int cast_rays(std::vector<Vec3>& x, const std::vector<Vec3>& origin) const
     {
-        int fallbacks = 0;
-        for (int v : points_) {
-            const Vec3 dir = x[v] - origin[v];
-            const double reach = dir.norm();
-            if (reach > 0) {
-                const auto hit = index_.first_hit(origin[v], dir / reach);
-                if (hit && (hit->point - origin[v]).norm() <= options_.max_ray_factor * reach &&
-                    index_.triangle_normal(hit->triangle).dot(dir) > 0) {
-                    x[v] = hit->point;
-                    continue;
-                }
-            }
-            x[v] = index_.closest_point(x[v]).point;
-            ++fallbacks;
-        }
-        return fallbacks;
+        std::vector<char> fell_back(points_.size(), 0);
+        for_each_point([&](std::size_t i) {
+            const int v = points_[i];
+            const auto hit = ray_hit(x[v], origin[v]);
+            fell_back[i] = !hit;
+            x[v] = hit ? *hit : index_.closest_point(x[v]).point;
+        });
+        return static_cast<int>(std::count(fell_back.begin(), fell_back.end(), 1));
     }
 
     // Every point moves toward the mean of its boundary neighbours, tangentially, then back
@@ -95,7 +89,8 @@ public:
     void relax(std::vector<Vec3>& x) const
     {
         std::vector<Vec3> moved = x;
-        for (int v : points_) {
+        for_each_point([&](std::size_t i) {
+            const int v = points_[i];
             Vec3 mean = Vec3::Zero();
             for (int w : neighbours_[v]) mean += x[w];
             mean /= static_cast<double>(neighbours_[v].size());
@@ -104,7 +99,7 @@ public:
             Vec3 move = options_.relax_step * (mean - x[v]);
             move -= move.dot(normal) * normal;
             moved[v] = index_.closest_point(x[v] + move).point;
-        }
+        });
         x = std::move(moved);
     }
 
@@ -115,27 +110,69 @@ public:
     void match(std::vector<Vec3>& x) const
     {
         const SurfaceIndex boundary(TriMesh{x, triangles_});
+        // The closest-point queries in parallel, the sums in sample order: the same bits
+        // whatever the thread count.
+        std::vector<Share> shares(samples_.size());
+        parallel_for(samples_.size(), [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) shares[i] = share(boundary, samples_[i], x);
+        });
         std::vector<Vec3> pull(x.size(), Vec3::Zero());
         std::vector<double> weight(x.size(), 0);
-        for (const Sample& s : samples_) {
-            const SurfacePoint q = boundary.closest_point(s.point);
-            const auto& t = triangles_[q.triangle];
-            const Vec3 lambda = barycentric(q.point, x[t[0]], x[t[1]], x[t[2]]).cwiseMax(0);
-            const double total = lambda.sum();
-            for (int i = 0; i < 3; ++i) {
-                const double w = s.weight * lambda[i] / total;
-                pull[t[i]] += w * s.point;
-                weight[t[i]] += w;
+        for (std::size_t i = 0; i < samples_.size(); ++i) {
+            for (int k = 0; k < 3; ++k) {
+                pull[shares[i].corners[k]] += shares[i].weights[k] * samples_[i].point;
+                weight[shares[i].corners[k]] += shares[i].weights[k];
             }
         }
-        for (int v : points_) {
-            if (weight[v] == 0) continue;
+        for_each_point([&](std::size_t i) {
+            const int v = points_[i];
+            if (weight[v] == 0) return;
             const Vec3 centroid = pull[v] / weight[v];
             x[v] = index_.closest_point(x[v] + options_.match_step * (centroid - x[v])).point;
-        }
+        });
     }
 
 private:
+    // What one surface sample gives to the corners of its closest boundary triangle.
+    struct Share {
+        std::array<int, 3> corners{};
+        std::array<double, 3> weights{};
+    };
+
+    Share share(const SurfaceIndex& boundary, const Sample& s, const std::vector<Vec3>& x) const
+    {
+        const SurfacePoint q = boundary.closest_point(s.point);
+        const auto& t = triangles_[q.triangle];
+        const Vec3 lambda = barycentric(q.point, x[t[0]], x[t[1]], x[t[2]]).cwiseMax(0);
+        const double total = lambda.sum();
+        Share result{t, {}};
+        for (int k = 0; k < 3; ++k) result.weights[k] = s.weight * lambda[k] / total;
+        return result;
+    }
+
+    // The surface point the ray from origin through p first hits, when it is a valid landing.
+    std::optional<Vec3> ray_hit(const Vec3& p, const Vec3& origin) const
+    {
+        const Vec3 dir = p - origin;
+        const double reach = dir.norm();
+        if (!(reach > 0)) return std::nullopt;
+        const auto hit = index_.first_hit(origin, dir / reach);
+        if (hit && (hit->point - origin).norm() <= options_.max_ray_factor * reach &&
+            index_.triangle_normal(hit->triangle).dot(dir) > 0) {
+            return hit->point;
+        }
+        return std::nullopt;
+    }
+
+    // Calls body(i) for every boundary point points_[i]; body may write only to that point.
+    template <class Body>
+    void for_each_point(const Body& body) const
+    {
+        parallel_for(points_.size(), [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) body(i);
+        });
+    }
+
     const SurfaceIndex& index_;
     const ProjectionOptions& options_;
     std::vector<Sample> samples_;

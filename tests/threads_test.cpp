@@ -1,0 +1,130 @@
+// Copyright (c) 2026 the skelhex authors
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The output must not depend on the number of threads (issue 7 item 3): the parallel stages run
+// with 1, 2 and 3 threads on the example of the README and give the same bits.
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "skelhex/core/parallel.h"
+#include "skelhex/io/skeleton_io.h"
+#include "skelhex/io/tri_mesh_io.h"
+#include "skelhex/mesh/surface_index.h"
+#include "skelhex/mesh/surface_repair.h"
+#include "skelhex/pipeline.h"
+#include "skelhex/quality/quality_report.h"
+#include "skelhex/stages/project_to_surface.h"
+
+namespace skelhex {
+namespace {
+
+const std::vector<int> thread_counts = {1, 2, 3};
+
+struct Example {
+    TriMesh surface;
+    Skeleton skeleton;
+};
+
+Example bent_tube()
+{
+    const std::filesystem::path dir = std::filesystem::path(SKELHEX_SOURCE_DIR) / "examples";
+    return {repair_surface(read_tri_mesh(dir / "bent_tube.obj").mesh).mesh,
+            read_skeleton(dir / "bent_tube.skel").skeleton};
+}
+
+// Bit-identical, not merely equal: 0.0 and -0.0 differ, a NaN equals itself.
+bool same_bits(double a, double b)
+{
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+int n_points_differing(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
+{
+    if (a.size() != b.size()) return -1;
+    int n = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        n += !(same_bits(a[i].x(), b[i].x()) && same_bits(a[i].y(), b[i].y()) &&
+               same_bits(a[i].z(), b[i].z()));
+    }
+    return n;
+}
+
+void expect_same_quality(const QualityReport& a, const QualityReport& b, const std::string& what)
+{
+    EXPECT_TRUE(same_bits(a.min_sj, b.min_sj)) << what;
+    EXPECT_TRUE(same_bits(a.mean_sj, b.mean_sj)) << what;
+    EXPECT_TRUE(same_bits(a.max_sj, b.max_sj)) << what;
+    EXPECT_EQ(a.worst_hex, b.worst_hex) << what;
+    EXPECT_EQ(a.n_inverted, b.n_inverted) << what;
+    EXPECT_EQ(a.n_degenerate, b.n_degenerate) << what;
+    EXPECT_EQ(a.sj_histogram, b.sj_histogram) << what;
+    ASSERT_EQ(a.distance.has_value(), b.distance.has_value()) << what;
+    if (a.distance) {
+        EXPECT_TRUE(same_bits(a.distance->mean_a_to_b, b.distance->mean_a_to_b)) << what;
+        EXPECT_TRUE(same_bits(a.distance->mean_b_to_a, b.distance->mean_b_to_a)) << what;
+        EXPECT_TRUE(same_bits(a.distance->hausdorff, b.distance->hausdorff)) << what;
+    }
+}
+
+class Threads : public ::testing::Test {
+protected:
+    void TearDown() override { set_thread_count(0); }
+};
+
+TEST_F(Threads, thread_count_follows_the_setting)
+{
+    set_thread_count(3);
+    EXPECT_EQ(thread_count(), 3);
+    set_thread_count(0);
+    EXPECT_GE(thread_count(), 1);
+}
+
+TEST_F(Threads, parallel_for_visits_every_index_once)
+{
+    for (int n_threads : thread_counts) {
+        set_thread_count(n_threads);
+        std::vector<int> visits(10007, 0);
+        parallel_for(visits.size(), [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) ++visits[i];
+        });
+        EXPECT_EQ(std::count(visits.begin(), visits.end(), 1), 10007) << n_threads << " threads";
+    }
+}
+
+TEST_F(Threads, whole_pipeline_projection_and_quality_do_not_depend_on_the_thread_count)
+{
+    const Example example = bent_tube();
+    set_thread_count(1);
+    const PipelineResult reference = run_pipeline(example.surface, example.skeleton);
+    ASSERT_GT(reference.projected.stats.n_boundary_points, 0);
+    const QualityReport reference_projected_quality = evaluate_quality(reference.projected.mesh);
+    const SurfaceIndex index(example.surface);
+
+    for (int n_threads : thread_counts) {
+        set_thread_count(n_threads);
+        const std::string what = std::to_string(n_threads) + " threads";
+
+        const ProjectedMesh projected = project_to_surface(
+            reference.gridded.mesh, reference.gridded.point_origin, example.surface, index);
+        EXPECT_EQ(n_points_differing(projected.mesh.points, reference.projected.mesh.points), 0) << what;
+        EXPECT_EQ(projected.stats.n_closest_fallbacks, reference.projected.stats.n_closest_fallbacks) << what;
+
+        expect_same_quality(evaluate_quality(reference.mesh(), example.surface), reference.quality, what);
+        expect_same_quality(evaluate_quality(reference.projected.mesh), reference_projected_quality, what);
+
+        if (n_threads == 1) continue;
+        const PipelineResult run = run_pipeline(example.surface, example.skeleton);
+        EXPECT_EQ(n_points_differing(run.projected.mesh.points, reference.projected.mesh.points), 0) << what;
+        EXPECT_EQ(n_points_differing(run.mesh().points, reference.mesh().points), 0) << what;
+        expect_same_quality(run.quality, reference.quality, what);
+    }
+}
+
+}  // namespace
+}  // namespace skelhex
