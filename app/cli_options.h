@@ -35,6 +35,7 @@ struct MeshCommand {
     std::string stats;
     std::string dump;
     std::optional<double> min_sj;
+    int threads = 0;  ///< 0: hardware concurrency
 };
 
 /// `skelhex skeleton SURFACE [SKELETON] -o OUT.{skel,obj}`

@@ -9,6 +9,7 @@
 
 #include "log.h"
 #include "skelhex/core/error.h"
+#include "skelhex/core/parallel.h"
 #include "skelhex/core/timer.h"
 #include "skelhex/io/atomic_file.h"
 #include "skelhex/io/debug_io.h"
@@ -73,6 +74,7 @@ std::string fixed(double x, int digits)
 
 int run_mesh(const MeshCommand& command)
 {
+    set_thread_count(command.threads);
     const RepairedSurface surface = load_surface(command.surface);
     std::optional<Skeleton> skeleton;
     if (!command.skeleton.empty()) skeleton = load_skeleton(command.skeleton).skeleton;
