@@ -24,6 +24,8 @@ void declare_options(CLI::App& app, CommandLine& line)
         ->check(CLI::Range(0, 5))
         ->capture_default_str();
     mesh->add_flag("--no-pillow", line.mesh.no_pillow, "Skip the padding layer");
+    mesh->add_flag("--no-resolution-scaling", line.mesh.no_resolution_scaling,
+                   "Split every part of the structure alike: no cones on tapering limbs (paper Sec. 5)");
     mesh->add_flag("--recompute-radii", line.mesh.recompute_radii, "Estimate every skeleton radius from the surface");
     mesh->add_option("--stats", line.mesh.stats, "Write counts, quality and time per stage as JSON");
     mesh->add_option("--dump", line.mesh.dump, "Write every intermediate (skeletons, structures, meshes) to this folder");

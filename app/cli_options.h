@@ -31,6 +31,7 @@ struct MeshCommand {
     std::string output;
     int level = 2;
     bool no_pillow = false;
+    bool no_resolution_scaling = false;
     bool recompute_radii = false;
     std::string stats;
     std::string dump;

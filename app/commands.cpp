@@ -81,6 +81,7 @@ int run_mesh(const MeshCommand& command)
     PipelineOptions options;
     options.level = command.level;
     options.use_pillow = !command.no_pillow;
+    options.resolution_scaling = !command.no_resolution_scaling;
     options.skeleton.recompute_radii = command.recompute_radii;
     const PipelineResult result = run_pipeline(surface.mesh, skeleton, options, [](const StageReport& stage) {
         log_info(stage.name + ": " + stage.summary + " (" + fixed(stage.seconds, 2) + " s, " +

@@ -74,9 +74,9 @@ TEST(GradeStructure, tapered_star_is_graded_validly_with_fewer_hexes)
     ASSERT_EQ(cones.size(), 5u);  // one on the step arm, two on each tapering arm
     const GradedStructure graded = grade_structure(coarse, cones, 2);
     const TubularStructure uniform = refine_structure(coarse, 2);
-    EXPECT_EQ(graded.n_cones_1x1_to_2x2, 2);
-    EXPECT_EQ(graded.n_cones_2x2_to_4x4, 3);
-    EXPECT_EQ(graded.n_cones_finer + graded.n_cones_dropped, 0);
+    EXPECT_EQ(graded.stats.n_cones_1x1_to_2x2, 2);
+    EXPECT_EQ(graded.stats.n_cones_2x2_to_4x4, 3);
+    EXPECT_EQ(graded.stats.n_cones_finer + graded.stats.n_cones_dropped, 0);
     EXPECT_EQ(graded.structure.level, 2);
     EXPECT_EQ(graded.structure.labels.size(), graded.structure.mesh.hexes.size());
     EXPECT_EQ(graded.structure.point_origin.size(), graded.structure.mesh.points.size());
@@ -99,11 +99,11 @@ TEST(GradeStructure, lower_levels_drop_the_weakest_cones)
     const TubularStructure coarse = build_tubular_structure(s);
     const std::vector<Cone> cones = detect_cones(coarse, s);
     const GradedStructure one = grade_structure(coarse, cones, 1);
-    EXPECT_EQ(one.n_cones_1x1_to_2x2, 3);  // one cone per coned arm at level 1
-    EXPECT_EQ(one.n_cones_dropped, 2);
+    EXPECT_EQ(one.stats.n_cones_1x1_to_2x2, 3);  // one cone per coned arm at level 1
+    EXPECT_EQ(one.stats.n_cones_dropped, 2);
     EXPECT_EQ(problems(one.structure.mesh, 0), "");
     const GradedStructure zero = grade_structure(coarse, cones, 0);
-    EXPECT_EQ(zero.n_cones_dropped, 5);
+    EXPECT_EQ(zero.stats.n_cones_dropped, 5);
     EXPECT_EQ(zero.structure.mesh.hexes.size(), coarse.mesh.hexes.size());
 }
 

@@ -98,9 +98,19 @@ PipelineResult run_pipeline(const TriMesh& surface,
                    ts.n_fallback_junctions, " on the contact-surface fallback, ", ts.n_uncontained_junctions,
                    " uncontained)"));
 
-    // A contact-surface junction comes already refined once (level 1).
-    r.gridded = refine_structure(r.coarse, std::max(0, options.level - r.coarse.level));
-    clock.done("gridding", cat("level ", r.gridded.level, ": ", r.gridded.mesh.hexes.size(), " hexes"));
+    // A contact-surface junction comes already refined once (level 1), and then stays uniform.
+    if (options.resolution_scaling && r.coarse.level == 0) {
+        r.cones = detect_cones(r.coarse, r.prepared.skeleton, options.cones);
+        GradedStructure graded = grade_structure(r.coarse, r.cones, options.level);
+        r.grading = graded.stats;
+        r.gridded = std::move(graded.structure);
+    } else {
+        r.gridded = refine_structure(r.coarse, std::max(0, options.level - r.coarse.level));
+    }
+    const GradingStats& gs = r.grading;
+    clock.done("gridding", cat("level ", r.gridded.level, ": ", r.gridded.mesh.hexes.size(), " hexes, cones ",
+                               gs.n_cones_1x1_to_2x2, " 1x1->2x2, ", gs.n_cones_2x2_to_4x4, " 2x2->4x4, ",
+                               gs.n_cones_finer, " finer, ", gs.n_cones_dropped, " dropped"));
 
     r.projected = project_to_surface(r.gridded.mesh, r.gridded.point_origin, surface, index,
                                      options.projection);

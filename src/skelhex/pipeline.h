@@ -12,7 +12,9 @@
 #include "skelhex/mesh/tri_mesh.h"
 #include "skelhex/quality/quality_report.h"
 #include "skelhex/stages/build_tubular_structure.h"
+#include "skelhex/stages/detect_cones.h"
 #include "skelhex/stages/extract_skeleton.h"
+#include "skelhex/stages/grade_structure.h"
 #include "skelhex/stages/pillow.h"
 #include "skelhex/stages/prepare_skeleton.h"
 #include "skelhex/stages/project_to_surface.h"
@@ -26,6 +28,10 @@ struct PipelineOptions {
     PrepareSkeletonOptions skeleton;
     TubularStructureOptions structure;
     int level = 2;  ///< uniform 2x2x2 splits of the coarse structure
+    /// Resolution scaling (paper Sec. 5): cones on tapering terminal branches, which are then
+    /// split less; `level` is kept where the shape is thickest.
+    bool resolution_scaling = true;
+    ConeDetectionOptions cones;
     ProjectionOptions projection;
     bool use_pillow = true;  ///< add the padding layer before optimisation
     PillowOptions pillow;
@@ -46,6 +52,8 @@ struct PipelineResult {
     bool skeleton_was_extracted = false;
     PreparedSkeleton prepared;
     TubularStructure coarse;
+    std::vector<Cone> cones;  ///< detected on the coarse structure (resolution scaling)
+    GradingStats grading;
     TubularStructure gridded;
     ProjectedMesh projected;
     HexMesh smoothed;

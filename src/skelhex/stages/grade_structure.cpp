@@ -172,7 +172,7 @@ GradedStructure grade_structure(const TubularStructure& coarse, std::vector<Cone
     GradedStructure result;
     level = std::max(0, level);
     std::vector<PlacedCone> placed = coarse.level == 0 ? place_cones(coarse, cones) : std::vector<PlacedCone>{};
-    result.n_cones_dropped = static_cast<int>(cones.size() - placed.size());
+    result.stats.n_cones_dropped = static_cast<int>(cones.size() - placed.size());
     const HexTopology topology = build_topology(coarse.mesh);
     std::vector<int> levels;
     while (true) {
@@ -195,13 +195,13 @@ GradedStructure grade_structure(const TubularStructure& coarse, std::vector<Cone
             // Below 0 off the coned branches (cannot happen with cones on terminal branches
             // only): keep the structure uniform.
             if (std::any_of(levels.begin(), levels.end(), [](int l) { return l < 0; })) {
-                result.n_cones_dropped += static_cast<int>(placed.size());
+                result.stats.n_cones_dropped += static_cast<int>(placed.size());
                 placed.clear();
             }
             break;
         }
         placed.erase(weakest);
-        ++result.n_cones_dropped;
+        ++result.stats.n_cones_dropped;
     }
     if (placed.empty()) {
         result.structure = refine_structure(coarse, std::max(0, level - coarse.level));
@@ -214,7 +214,7 @@ GradedStructure grade_structure(const TubularStructure& coarse, std::vector<Cone
     for (size_t h = 0; h < coarse.mesh.hexes.size(); ++h) {
         if (const PlacedCone* c = cone_of[h]) {
             builder.add_cone(static_cast<int>(h), levels[h], c->base_at_end);
-            ++(levels[h] == 0 ? result.n_cones_1x1_to_2x2 : levels[h] == 1 ? result.n_cones_2x2_to_4x4 : result.n_cones_finer);
+            ++(levels[h] == 0 ? result.stats.n_cones_1x1_to_2x2 : levels[h] == 1 ? result.stats.n_cones_2x2_to_4x4 : result.stats.n_cones_finer);
         } else {
             builder.add_regular(static_cast<int>(h), levels[h]);
         }

@@ -19,6 +19,7 @@
 
 #include "skelhex/core/assert.h"
 #include "skelhex/core/error.h"
+#include "skelhex/core/parallel.h"
 #include "skelhex/core/timer.h"
 #include "skelhex/mesh/hex_topology.h"
 #include "skelhex/quality/hex_quality.h"
@@ -146,49 +147,33 @@ public:
     std::vector<double> surface_weight_normal;
     std::vector<double> surface_weight_tangent;
 
-    /// Energy at `pos` (3 per point); adds the gradient to `grad` when with_gradient.
+    /// Energy at `pos` (3 per point); adds the gradient to `grad` when with_gradient. The hexes
+    /// are evaluated in parallel into per-hex buffers, which are then summed in a fixed order:
+    /// the result does not depend on the number of threads.
     template <bool with_gradient>
     double evaluate(const double* pos, double eps, double* grad, double& min_det) const
     {
         const double eps2 = eps * eps;
         const double inv_eps2 = 1 / eps2;
+        const size_t n_hexes = hexes.size();
+        hex_energy_.resize(n_hexes);
+        hex_min_det_.resize(n_hexes);
+        if constexpr (with_gradient) hex_gradient_.resize(24 * n_hexes);
+        parallel_for(n_hexes, [&](size_t begin, size_t end) {
+            for (size_t h = begin; h < end; ++h) {
+                double dmin = std::numeric_limits<double>::infinity();
+                hex_energy_[h] = hex_energy<with_gradient>(h, pos, eps2, inv_eps2, dmin,
+                                                           with_gradient ? &hex_gradient_[24 * h] : nullptr);
+                hex_min_det_[h] = dmin;
+            }
+        });
         double energy = 0;
         double dmin = std::numeric_limits<double>::infinity();
-        const size_t n_hexes = hexes.size();
-        const int n_frames = use_centre_frame ? 9 : 8;
         for (size_t h = 0; h < n_hexes; ++h) {
-            const std::array<int, 8>& hex = hexes[h];
-            const double* ih = &inv_h[9 * h];
-            Vec3 p[8];
-            for (int i = 0; i < 8; ++i) p[i] = Eigen::Map<const Vec3>(pos + 3 * hex[i]);
-            Vec3 e[9][3];
-            for (int c = 0; c < 8; ++c) {
-                const auto& f = hex_corner_frames[c];
-                for (int i = 0; i < 3; ++i) e[c][i] = (p[f[i + 1]] - p[c]) * ih[c];
-            }
-            for (int i = 0; i < 3; ++i) e[8][i] = centre_axis(p, i) * ih[8];
-            energy += frames_energy<with_gradient>(e, n_frames, eps2, inv_eps2, theta, dmin);
-            if constexpr (with_gradient) {
-                Vec3 gp[8];
-                for (Vec3& v : gp) v.setZero();
-                for (int c = 0; c < 8; ++c) {
-                    const auto& f = hex_corner_frames[c];
-                    for (int i = 0; i < 3; ++i) {
-                        const Vec3 g = e[c][i] * ih[c];
-                        gp[f[i + 1]] += g;
-                        gp[c] -= g;
-                    }
-                }
-                if (n_frames == 9) {
-                    for (int i = 0; i < 3; ++i) e[8][i] *= ih[8];
-                    for (int lv = 0; lv < 8; ++lv) {
-                        gp[lv] += centre_sign[0][lv] * e[8][0] + centre_sign[1][lv] * e[8][1] +
-                                  centre_sign[2][lv] * e[8][2];
-                    }
-                }
-                for (int i = 0; i < 8; ++i) Eigen::Map<Vec3>(grad + 3 * hex[i]) += gp[i];
-            }
+            energy += hex_energy_[h];
+            dmin = std::min(dmin, hex_min_det_[h]);
         }
+        if constexpr (with_gradient) gather_gradient(grad);
         for (size_t k = 0; k < surface_points.size(); ++k) {
             const int v = surface_points[k];
             const Vec3 r = Eigen::Map<const Vec3>(pos + 3 * v) - surface_target[k];
@@ -204,6 +189,84 @@ public:
         min_det = dmin;
         return energy;
     }
+
+private:
+    /// Energy of the frames of hex h; with_gradient: its gradient with respect to the 8 corners
+    /// goes to g[24].
+    template <bool with_gradient>
+    double hex_energy(size_t h, const double* pos, double eps2, double inv_eps2, double& dmin,
+                      double* g) const
+    {
+        const int n_frames = use_centre_frame ? 9 : 8;
+        const std::array<int, 8>& hex = hexes[h];
+        const double* ih = &inv_h[9 * h];
+        Vec3 p[8];
+        for (int i = 0; i < 8; ++i) p[i] = Eigen::Map<const Vec3>(pos + 3 * hex[i]);
+        Vec3 e[9][3];
+        for (int c = 0; c < 8; ++c) {
+            const auto& f = hex_corner_frames[c];
+            for (int i = 0; i < 3; ++i) e[c][i] = (p[f[i + 1]] - p[c]) * ih[c];
+        }
+        for (int i = 0; i < 3; ++i) e[8][i] = centre_axis(p, i) * ih[8];
+        const double energy = frames_energy<with_gradient>(e, n_frames, eps2, inv_eps2, theta, dmin);
+        if constexpr (with_gradient) {
+            Vec3 gp[8];
+            for (Vec3& v : gp) v.setZero();
+            for (int c = 0; c < 8; ++c) {
+                const auto& f = hex_corner_frames[c];
+                for (int i = 0; i < 3; ++i) {
+                    const Vec3 gi = e[c][i] * ih[c];
+                    gp[f[i + 1]] += gi;
+                    gp[c] -= gi;
+                }
+            }
+            if (n_frames == 9) {
+                for (int i = 0; i < 3; ++i) e[8][i] *= ih[8];
+                for (int lv = 0; lv < 8; ++lv) {
+                    gp[lv] += centre_sign[0][lv] * e[8][0] + centre_sign[1][lv] * e[8][1] +
+                              centre_sign[2][lv] * e[8][2];
+                }
+            }
+            for (int i = 0; i < 8; ++i) Eigen::Map<Vec3>(g + 3 * i) = gp[i];
+        }
+        return energy;
+    }
+
+    /// grad[v] += the per-hex gradients of the corners at point v, in hex order.
+    void gather_gradient(double* grad) const
+    {
+        if (first_corner_.empty()) {
+            int n_points = 0;
+            for (const auto& hex : hexes) {
+                for (int v : hex) n_points = std::max(n_points, v + 1);
+            }
+            first_corner_.assign(n_points + 1, 0);
+            for (const auto& hex : hexes) {
+                for (int v : hex) ++first_corner_[v + 1];
+            }
+            for (int v = 0; v < n_points; ++v) first_corner_[v + 1] += first_corner_[v];
+            corners_.resize(first_corner_[n_points]);
+            std::vector<int> fill(first_corner_.begin(), first_corner_.end() - 1);
+            for (size_t h = 0; h < hexes.size(); ++h) {
+                for (int lv = 0; lv < 8; ++lv) corners_[fill[hexes[h][lv]]++] = static_cast<int>(8 * h + lv);
+            }
+        }
+        const size_t n_points = first_corner_.size() - 1;
+        parallel_for(n_points, [&](size_t begin, size_t end) {
+            for (size_t v = begin; v < end; ++v) {
+                Vec3 sum = Vec3::Zero();
+                for (int k = first_corner_[v]; k < first_corner_[v + 1]; ++k) {
+                    sum += Eigen::Map<const Vec3>(&hex_gradient_[3 * corners_[k]]);
+                }
+                Eigen::Map<Vec3>(grad + 3 * v) += sum;
+            }
+        });
+    }
+
+    // Work buffers of evaluate(), kept between calls.
+    mutable std::vector<double> hex_energy_, hex_min_det_, hex_gradient_;
+    mutable std::vector<int> first_corner_;  ///< CSR: corners (8 h + lv) of every point
+    mutable std::vector<int> corners_;
 };
 
 /// Fills the per-hex inverse sizes of a problem.
