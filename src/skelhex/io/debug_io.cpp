@@ -67,6 +67,12 @@ std::string pipeline_stats_json(const PipelineResult& r)
                       {"level", r.coarse.level},
                       {"uncontained_junctions", r.coarse.stats.n_uncontained_junctions},
                       {"max_twist_deg", r.coarse.stats.max_twist_deg}};
+    j["resolution_scaling"] = {{"cones_detected", r.cones.size()},
+                               {"cones_1x1_to_2x2", r.grading.n_cones_1x1_to_2x2},
+                               {"cones_2x2_to_4x4", r.grading.n_cones_2x2_to_4x4},
+                               {"cones_finer", r.grading.n_cones_finer},
+                               {"cones_dropped", r.grading.n_cones_dropped},
+                               {"gridded_hexes", r.gridded.mesh.hexes.size()}};
     return j.dump(2) + "\n";
 }
 
