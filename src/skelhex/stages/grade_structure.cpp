@@ -214,7 +214,13 @@ GradedStructure grade_structure(const TubularStructure& coarse, std::vector<Cone
     for (size_t h = 0; h < coarse.mesh.hexes.size(); ++h) {
         if (const PlacedCone* c = cone_of[h]) {
             builder.add_cone(static_cast<int>(h), levels[h], c->base_at_end);
-            ++(levels[h] == 0 ? result.stats.n_cones_1x1_to_2x2 : levels[h] == 1 ? result.stats.n_cones_2x2_to_4x4 : result.stats.n_cones_finer);
+            if (levels[h] == 0) {
+                ++result.stats.n_cones_1x1_to_2x2;
+            } else if (levels[h] == 1) {
+                ++result.stats.n_cones_2x2_to_4x4;
+            } else {
+                ++result.stats.n_cones_finer;
+            }
         } else {
             builder.add_regular(static_cast<int>(h), levels[h]);
         }
