@@ -48,6 +48,7 @@ void run(benchmark::State& state, const TriMesh& surface)
         stats = extracted.stats;
         benchmark::DoNotOptimize(extracted);
     }
+    state.SetComplexityN(static_cast<benchmark::IterationCount>(surface.triangles.size()));
     state.counters["triangles"] = static_cast<double>(surface.triangles.size());
     state.counters["used"] = stats.n_triangles_used;
     state.counters["nodes"] = stats.n_nodes;
@@ -63,7 +64,7 @@ void BM_ExtractTorus(benchmark::State& state)
 }
 BENCHMARK(BM_ExtractTorus)
     ->Arg(5000)->Arg(12000)->Arg(25000)->Arg(50000)->Arg(100000)
-    ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime()->Complexity();
 
 void BM_ExtractSynthetic(benchmark::State& state, const std::string& name)
 {
