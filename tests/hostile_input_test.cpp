@@ -84,5 +84,21 @@ TEST(HostileInput, every_bad_hex_mesh_gets_a_clear_error)
     }
 }
 
+TEST(HostileInput, a_skeleton_that_does_not_fit_its_surface_fails_cleanly)
+{
+    // block.skel belongs to another copy of the block (the data README): every node lies
+    // outside block_vhacd.off, and moving them inside leaves overlapping arcs.
+    const auto surface = test::shared_data("surfaces/block_vhacd.off");
+    const auto skeleton = test::shared_data("skeletons/block.skel");
+    if (!surface || !skeleton) GTEST_SKIP() << "shared data not found";
+    const fs::path out = test::temp_dir() / "misfit.mesh";
+    const auto result = test::run_command(std::string("'") + SKELHEX_CLI + "' -q mesh " + quoted(*surface) +
+                                          " " + quoted(*skeleton) + " -o " + quoted(out) + " 2>&1 >/dev/null");
+    EXPECT_EQ(result.exit_code, 3) << result.output;
+    EXPECT_NE(result.output.find("error: "), std::string::npos) << result.output;
+    EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
+    EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 }  // namespace skelhex

@@ -548,8 +548,24 @@ TubularStructure build_tubular_structure(const Skeleton& skeleton, const Tubular
     }
     Builder builder(skeleton, options);
     TubularStructure structure = add_terminal_cubes(builder.build(), skeleton);
-    if (builder.contact_ends().empty()) return structure;
-    return glue_contact_junctions(structure, skeleton, builder.contact_junctions(), builder.contact_ends());
+    if (!builder.contact_ends().empty()) {
+        structure = glue_contact_junctions(structure, skeleton, builder.contact_junctions(), builder.contact_ends());
+    }
+    // Degenerate skeletons (coincident nodes, parallel arcs) can leave a frame undefined: stop
+    // here with the place named rather than carry a non-finite point into the later stages.
+    for (size_t h = 0; h < structure.mesh.hexes.size(); ++h) {
+        for (int v : structure.mesh.hexes[h]) {
+            if (structure.mesh.points[v].allFinite()) continue;
+            const HexLabel& label = structure.labels[h];
+            const std::string where =
+                label.arc != no_index ? "the tube of arc " + std::to_string(label.arc) + " (from node " +
+                                            std::to_string(structure.arcs[label.arc].nodes.front()) + ")"
+                                      : "the block of node " + std::to_string(label.block);
+            throw SolverError("the tubular structure is degenerate in " + where +
+                              ": the skeleton has coincident nodes or overlapping arcs there");
+        }
+    }
+    return structure;
 }
 
 }  // namespace skelhex
