@@ -1021,9 +1021,9 @@ UntangleResult untangle(const HexMesh& mesh,
         UntangleResult held_run = run(projected, held);
         if (held_run.stats.n_inverted_after <= best.stats.n_inverted_after) best = std::move(held_run);
     };
-    // Failing that, the released points are snapped onto S one by one where that lowers no hex
-    // below the minimum scaled Jacobian: all at once, then those of the hexes that got worse go
-    // back, until none does.
+    // Failing that, the released points are snapped onto S wherever that lowers no hex below
+    // the minimum scaled Jacobian: all at once, then the points of every hex that fell below it
+    // go back, until none does.
     auto snap_where_harmless = [&](UntangleResult& r) {
         const HexMesh& from = r.mesh;
         const double floor = r.stats.min_sj_after;
