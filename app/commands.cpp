@@ -61,15 +61,6 @@ CheckedSkeleton load_skeleton(const std::string& path)
     return checked;
 }
 
-std::string fixed(double x, int digits)
-{
-    std::ostringstream s;
-    s.imbue(std::locale::classic());
-    s.precision(digits);
-    s << std::fixed << x;
-    return s.str();
-}
-
 }  // namespace
 
 int run_mesh(const MeshCommand& command)
@@ -84,8 +75,8 @@ int run_mesh(const MeshCommand& command)
     options.resolution_scaling = !command.no_resolution_scaling;
     options.skeleton.recompute_radii = command.recompute_radii;
     const PipelineResult result = run_pipeline(surface.mesh, skeleton, options, [](const StageReport& stage) {
-        log_info(stage.name + ": " + stage.summary + " (" + fixed(stage.seconds, 2) + " s, " +
-                 fixed(stage.peak_rss_mb, 0) + " MB)");
+        log_info(stage.name + ": " + stage.summary + " (" + fixed_text(stage.seconds, 2) + " s, " +
+                 fixed_text(stage.peak_rss_mb, 0) + " MB)");
     });
     for (const auto& warning : result.prepared.warnings) log_warning("skeleton: " + warning);
     write_hex_mesh(command.output, result.mesh());
@@ -95,7 +86,7 @@ int run_mesh(const MeshCommand& command)
     const double gate = command.min_sj.value_or(0.0);
     if (result.quality.min_sj <= gate || !result.quality.is_valid()) {
         log_error("the mesh was written, but " + std::to_string(result.quality.n_inverted) +
-                  " hexes have scaled Jacobian <= " + fixed(gate, 3) +
+                  " hexes have scaled Jacobian <= " + fixed_text(gate, 3) +
                   (result.quality.is_valid() || result.quality.n_inverted > 0 ? "" : " (and it is not conforming)"));
         return exit_quality;
     }
@@ -110,7 +101,7 @@ int run_skeleton(const SkeletonCommand& command)
     if (command.skeleton.empty()) {
         const ExtractedSkeleton extracted = extract_skeleton(surface.mesh);
         log_info("extracted skeleton: " + std::to_string(extracted.skeleton.points.size()) + " nodes, " +
-                 std::to_string(extracted.stats.n_cycles) + " cycles (" + fixed(extracted.stats.seconds, 2) + " s)");
+                 std::to_string(extracted.stats.n_cycles) + " cycles (" + fixed_text(extracted.stats.seconds, 2) + " s)");
         input = extracted.skeleton;
     } else {
         input = load_skeleton(command.skeleton).skeleton;

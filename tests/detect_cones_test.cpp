@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "fixtures.h"
+
 #include "skelhex/mesh/skeleton_arcs.h"
 #include "skelhex/stages/build_tubular_structure.h"
 #include "skelhex/stages/detect_cones.h"
@@ -15,22 +17,6 @@
 namespace skelhex {
 namespace {
 
-// An arm from node `from` along dir: node k + 1 one radius after node k, radius(k) at node k.
-// Returns the leaf.
-int add_arm(Skeleton& s, int from, const Vec3& dir, int n_nodes, const std::function<double(int)>& radius)
-{
-    int previous = from;
-    double t = 1.5 * s.radii[from];
-    for (int k = 0; k < n_nodes; ++k) {
-        s.points.push_back(s.points[from] + t * dir.normalized());
-        s.radii.push_back(radius(k));
-        const int id = static_cast<int>(s.points.size()) - 1;
-        s.edges.push_back({previous, id});
-        previous = id;
-        t += radius(k);
-    }
-    return previous;
-}
 
 double constant(int) { return 1.0; }
 double step_down(int k) { return k < 5 ? 1.0 : 0.35; }          // area ratio about 8 at one step
@@ -60,9 +46,9 @@ struct TaperedStar {
 TaperedStar tapered_star()
 {
     TaperedStar star;
-    star.straight = add_arm(star.skeleton, 0, Vec3(1, 0, 0), 10, constant);
-    star.step = add_arm(star.skeleton, 0, Vec3(-1, 0.2, 0), 10, step_down);
-    star.taper = add_arm(star.skeleton, 0, Vec3(0, 1, 0.3), 14, long_taper);
+    star.straight = test::add_graded_arm(star.skeleton, 0, Vec3(1, 0, 0), 10, constant);
+    star.step = test::add_graded_arm(star.skeleton, 0, Vec3(-1, 0.2, 0), 10, step_down);
+    star.taper = test::add_graded_arm(star.skeleton, 0, Vec3(0, 1, 0.3), 14, long_taper);
     return star;
 }
 
@@ -161,12 +147,12 @@ TEST(DetectCones, inner_branches_get_no_cones)
 {
     // Two junctions joined by a strongly tapering arc, each with two straight leaf arms.
     Skeleton s{{Vec3::Zero()}, {1.6}, {}};
-    const int far = add_arm(s, 0, Vec3(1, 0, 0), 12, long_taper);
+    const int far = test::add_graded_arm(s, 0, Vec3(1, 0, 0), 12, long_taper);
     s.radii[far] = 0.6;
-    add_arm(s, 0, Vec3(-1, 1, 0), 6, [](int) { return 1.6; });
-    add_arm(s, 0, Vec3(-1, -1, 0), 6, [](int) { return 1.6; });
-    add_arm(s, far, Vec3(1, 1, 0), 6, [](int) { return 0.5; });
-    add_arm(s, far, Vec3(1, -1, 0), 6, [](int) { return 0.5; });
+    test::add_graded_arm(s, 0, Vec3(-1, 1, 0), 6, [](int) { return 1.6; });
+    test::add_graded_arm(s, 0, Vec3(-1, -1, 0), 6, [](int) { return 1.6; });
+    test::add_graded_arm(s, far, Vec3(1, 1, 0), 6, [](int) { return 0.5; });
+    test::add_graded_arm(s, far, Vec3(1, -1, 0), 6, [](int) { return 0.5; });
     const TubularStructure t = build_tubular_structure(s);
     ConeDetectionOptions lenient;
     lenient.min_ratio = 1.5;

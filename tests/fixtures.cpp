@@ -4,11 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numbers>
 #include <random>
+#include <utility>
+#include <vector>
 
 namespace skelhex::test {
 
@@ -69,6 +73,58 @@ HexMesh jittered(const HexMesh& mesh, double amount, std::uint64_t seed)
     HexMesh result = mesh;
     for (Vec3& p : result.points) p += Vec3(uniform(), uniform(), uniform());
     return result;
+}
+
+TriMesh subdivided_on_unit_sphere(TriMesh mesh, int levels)
+{
+    for (int level = 0; level < levels; ++level) {
+        std::map<std::pair<int, int>, int> middle;
+        auto mid = [&](int a, int b) {
+            auto [it, inserted] = middle.try_emplace({std::min(a, b), std::max(a, b)}, 0);
+            if (inserted) {
+                mesh.points.push_back((mesh.points[a] + mesh.points[b]).normalized());
+                it->second = static_cast<int>(mesh.points.size()) - 1;
+            }
+            return it->second;
+        };
+        std::vector<std::array<int, 3>> finer;
+        for (const auto& t : mesh.triangles) {
+            const int ab = mid(t[0], t[1]);
+            const int bc = mid(t[1], t[2]);
+            const int ca = mid(t[2], t[0]);
+            finer.push_back({t[0], ab, ca});
+            finer.push_back({t[1], bc, ab});
+            finer.push_back({t[2], ca, bc});
+            finer.push_back({ab, bc, ca});
+        }
+        mesh.triangles = std::move(finer);
+    }
+    return mesh;
+}
+
+TriMesh octahedron_sphere(int levels)
+{
+    TriMesh m;
+    m.points = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    m.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
+                   {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+    return subdivided_on_unit_sphere(std::move(m), levels);
+}
+
+int add_graded_arm(Skeleton& s, int from, const Vec3& dir, int n_nodes,
+                   const std::function<double(int)>& radius)
+{
+    int previous = from;
+    double t = 1.5 * s.radii[from];
+    for (int k = 0; k < n_nodes; ++k) {
+        s.points.push_back(s.points[from] + t * dir.normalized());
+        s.radii.push_back(radius(k));
+        const int id = static_cast<int>(s.points.size()) - 1;
+        s.edges.push_back({previous, id});
+        previous = id;
+        t += radius(k);
+    }
+    return previous;
 }
 
 std::filesystem::path temp_dir()

@@ -4,10 +4,13 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 
 #include "skelhex/mesh/hex_mesh.h"
+#include "skelhex/mesh/skeleton.h"
+#include "skelhex/mesh/tri_mesh.h"
 
 namespace skelhex::test {
 
@@ -19,6 +22,18 @@ HexMesh hex_ring(int n_around);
 
 /// Every point moved by a seeded uniform offset in [-amount, amount]^3.
 HexMesh jittered(const HexMesh& mesh, double amount, std::uint64_t seed);
+
+/// `mesh` (points on the unit sphere) with every triangle split into 4, `levels` times, the new
+/// points pushed onto the unit sphere. Orientation is kept.
+TriMesh subdivided_on_unit_sphere(TriMesh mesh, int levels);
+
+/// A unit sphere from a subdivided octahedron (8 * 4^levels triangles), outward.
+TriMesh octahedron_sphere(int levels);
+
+/// Appends an arm of n_nodes nodes to node `from` along dir: the first 1.5 r_from away, node
+/// k + 1 radius(k) after node k, radius(k) at node k. Returns the leaf.
+int add_graded_arm(Skeleton& s, int from, const Vec3& dir, int n_nodes,
+                   const std::function<double(int)>& radius);
 
 /// A fresh empty directory under the system temp dir, named after the running test.
 std::filesystem::path temp_dir();

@@ -19,28 +19,14 @@
 namespace skelhex {
 namespace {
 
-// An arm from node `from` along dir: node k + 1 one radius after node k, radius(k) at node k.
-void add_arm(Skeleton& s, int from, const Vec3& dir, int n_nodes, const std::function<double(int)>& radius)
-{
-    int previous = from;
-    double t = 1.5 * s.radii[from];
-    for (int k = 0; k < n_nodes; ++k) {
-        s.points.push_back(s.points[from] + t * dir.normalized());
-        s.radii.push_back(radius(k));
-        const int id = static_cast<int>(s.points.size()) - 1;
-        s.edges.push_back({previous, id});
-        previous = id;
-        t += radius(k);
-    }
-}
 
 Skeleton tapered_star()
 {
     Skeleton s{{Vec3::Zero()}, {1.6}, {}};
-    add_arm(s, 0, Vec3(1, 0, 0), 10, [](int) { return 1.0; });
-    add_arm(s, 0, Vec3(-1, 0.2, 0), 10, [](int k) { return k < 5 ? 1.0 : 0.35; });
-    add_arm(s, 0, Vec3(0, 1, 0.3), 14, [](int k) { return 1.6 * std::pow(0.75, k); });
-    add_arm(s, 0, Vec3(0, -1, -0.3), 14, [](int k) { return 1.6 * std::pow(0.75, k); });
+    test::add_graded_arm(s, 0, Vec3(1, 0, 0), 10, [](int) { return 1.0; });
+    test::add_graded_arm(s, 0, Vec3(-1, 0.2, 0), 10, [](int k) { return k < 5 ? 1.0 : 0.35; });
+    test::add_graded_arm(s, 0, Vec3(0, 1, 0.3), 14, [](int k) { return 1.6 * std::pow(0.75, k); });
+    test::add_graded_arm(s, 0, Vec3(0, -1, -0.3), 14, [](int k) { return 1.6 * std::pow(0.75, k); });
     return s;
 }
 

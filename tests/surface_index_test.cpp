@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include "fixtures.h"
+
 #include "skelhex/core/error.h"
 #include "skelhex/io/tri_mesh_io.h"
 #include "skelhex/mesh/surface_distance.h"
@@ -44,30 +46,7 @@ TriMesh icosphere(int levels)
                    {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
                    {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
                    {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
-    for (int level = 0; level < levels; ++level) {
-        std::vector<std::array<int, 3>> finer;
-        std::vector<std::pair<std::array<int, 2>, int>> middles;
-        auto mid = [&](int a, int b) {
-            const std::array<int, 2> key = {std::min(a, b), std::max(a, b)};
-            for (const auto& [k, v] : middles) {
-                if (k == key) return v;
-            }
-            m.points.push_back((m.points[a] + m.points[b]).normalized());
-            middles.emplace_back(key, static_cast<int>(m.points.size()) - 1);
-            return middles.back().second;
-        };
-        for (const auto& t : m.triangles) {
-            const int ab = mid(t[0], t[1]);
-            const int bc = mid(t[1], t[2]);
-            const int ca = mid(t[2], t[0]);
-            finer.push_back({t[0], ab, ca});
-            finer.push_back({t[1], bc, ab});
-            finer.push_back({t[2], ca, bc});
-            finer.push_back({ab, bc, ca});
-        }
-        m.triangles = finer;
-    }
-    return m;
+    return test::subdivided_on_unit_sphere(std::move(m), levels);
 }
 
 TEST(SurfaceIndex, finds_the_closest_point_on_a_cube)

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "fixtures.h"
+
 #include "skelhex/core/error.h"
 #include "skelhex/io/tri_mesh_io.h"
 
@@ -30,37 +32,6 @@ TriMesh unit_cube(const Vec3& offset = Vec3::Zero())
     return m;
 }
 
-/// A unit sphere from a subdivided octahedron (8 * 4^levels triangles), outward.
-TriMesh sphere(int levels)
-{
-    TriMesh m;
-    m.points = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    m.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
-                   {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-    for (int level = 0; level < levels; ++level) {
-        std::map<std::pair<int, int>, int> middle;
-        auto mid = [&](int a, int b) {
-            auto [it, inserted] = middle.try_emplace({std::min(a, b), std::max(a, b)}, 0);
-            if (inserted) {
-                m.points.push_back((m.points[a] + m.points[b]).normalized());
-                it->second = static_cast<int>(m.points.size()) - 1;
-            }
-            return it->second;
-        };
-        std::vector<std::array<int, 3>> finer;
-        for (const auto& t : m.triangles) {
-            const int ab = mid(t[0], t[1]);
-            const int bc = mid(t[1], t[2]);
-            const int ca = mid(t[2], t[0]);
-            finer.push_back({t[0], ab, ca});
-            finer.push_back({t[1], bc, ab});
-            finer.push_back({t[2], ca, bc});
-            finer.push_back({ab, bc, ca});
-        }
-        m.triangles = finer;
-    }
-    return m;
-}
 
 bool is_clean(const SurfaceDefects& d)
 {
@@ -96,7 +67,7 @@ bool contains(const std::string& text, const std::string& part)
 TEST(SurfaceRepair, inspect_finds_nothing_wrong_with_a_cube)
 {
     EXPECT_TRUE(is_clean(inspect_surface(unit_cube())));
-    EXPECT_TRUE(is_clean(inspect_surface(sphere(3))));
+    EXPECT_TRUE(is_clean(inspect_surface(test::octahedron_sphere(3))));
 }
 
 TEST(SurfaceRepair, inspect_counts_the_hole_of_a_cube_without_its_top)
@@ -168,7 +139,7 @@ TEST(SurfaceRepair, inspect_counts_degenerate_triangles_and_unreferenced_points)
 
 TEST(SurfaceRepair, returns_a_clean_surface_unchanged_with_no_repairs)
 {
-    const TriMesh ball = sphere(3);
+    const TriMesh ball = test::octahedron_sphere(3);
     const RepairedSurface r = repair_surface(ball);
     EXPECT_TRUE(r.repairs.empty()) << all_repairs(r);
     EXPECT_EQ(r.mesh.points, ball.points);
@@ -178,7 +149,7 @@ TEST(SurfaceRepair, returns_a_clean_surface_unchanged_with_no_repairs)
 
 TEST(SurfaceRepair, turns_an_inward_surface_outward)
 {
-    TriMesh inward = sphere(2);
+    TriMesh inward = test::octahedron_sphere(2);
     for (auto& t : inward.triangles) std::swap(t[1], t[2]);
     const RepairedSurface r = repair_surface(inward);
     EXPECT_TRUE(r.defects.is_inward);
@@ -198,7 +169,7 @@ TEST(SurfaceRepair, fills_the_missing_face_of_a_cube)
 
 TEST(SurfaceRepair, makes_the_orientation_consistent)
 {
-    TriMesh m = sphere(3);
+    TriMesh m = test::octahedron_sphere(3);
     for (int t : {3, 100, 200}) std::swap(m.triangles[t][1], m.triangles[t][2]);
     const RepairedSurface r = repair_surface(m);
     EXPECT_EQ(r.defects.n_misoriented_edges, 9);
@@ -222,7 +193,7 @@ TEST(SurfaceRepair, removes_degenerate_triangles_and_unreferenced_points)
 TEST(SurfaceRepair, rejects_several_components_naming_their_sizes)
 {
     TriMesh two = unit_cube();
-    const TriMesh big = sphere(2);
+    const TriMesh big = test::octahedron_sphere(2);
     for (const Vec3& p : big.points) two.points.push_back(p * 0.1 + Vec3(5, 0, 0));
     for (auto t : big.triangles) two.triangles.push_back({t[0] + 8, t[1] + 8, t[2] + 8});
     const std::string message = input_error_of([&] { repair_surface(two); });
@@ -232,7 +203,7 @@ TEST(SurfaceRepair, rejects_several_components_naming_their_sizes)
 
 TEST(SurfaceRepair, rejects_a_hole_beyond_the_limit)
 {
-    TriMesh m = sphere(3);
+    TriMesh m = test::octahedron_sphere(3);
     // Drop the triangles above z = 0.5: a hole with a long rim.
     std::erase_if(m.triangles, [&](const std::array<int, 3>& t) {
         return m.points[t[0]].z() + m.points[t[1]].z() + m.points[t[2]].z() > 1.5;
@@ -250,7 +221,7 @@ TEST(SurfaceRepair, rejects_a_hole_beyond_the_limit)
 
 TEST(SurfaceRepair, rejects_more_holes_than_the_limit)
 {
-    TriMesh m = sphere(3);
+    TriMesh m = test::octahedron_sphere(3);
     std::vector<std::array<int, 3>> kept;
     std::vector<char> touched(m.points.size(), 0);
     int n_removed = 0;
@@ -271,7 +242,7 @@ TEST(SurfaceRepair, rejects_more_holes_than_the_limit)
 
 TEST(SurfaceRepair, rejects_many_non_manifold_edges_but_splits_a_few)
 {
-    TriMesh m = sphere(3);
+    TriMesh m = test::octahedron_sphere(3);
     const int n = static_cast<int>(m.triangles.size());
     for (int i = 0; i < 25; ++i) {
         const auto& t = m.triangles[i * (n / 25)];

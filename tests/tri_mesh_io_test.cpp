@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include "fixtures.h"
+
 #include "skelhex/core/error.h"
 
 namespace skelhex {
@@ -62,38 +64,6 @@ TriMesh unit_cube()
     return m;
 }
 
-/// A sphere of radius 1 with coordinates that do not round-trip through short decimals.
-TriMesh octahedron_sphere()
-{
-    TriMesh m;
-    m.points = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    m.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
-                   {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
-    for (int level = 0; level < 2; ++level) {
-        std::vector<std::array<int, 3>> finer;
-        std::vector<std::pair<std::array<int, 2>, int>> middles;
-        auto mid = [&](int a, int b) {
-            const std::array<int, 2> key = {std::min(a, b), std::max(a, b)};
-            for (const auto& [k, v] : middles) {
-                if (k == key) return v;
-            }
-            m.points.push_back((m.points[a] + m.points[b]).normalized());
-            middles.emplace_back(key, static_cast<int>(m.points.size()) - 1);
-            return middles.back().second;
-        };
-        for (const auto& t : m.triangles) {
-            const int ab = mid(t[0], t[1]);
-            const int bc = mid(t[1], t[2]);
-            const int ca = mid(t[2], t[0]);
-            finer.push_back({t[0], ab, ca});
-            finer.push_back({t[1], bc, ab});
-            finer.push_back({t[2], ca, bc});
-            finer.push_back({ab, bc, ca});
-        }
-        m.triangles = finer;
-    }
-    return m;
-}
 
 std::string cube_obj_text()
 {
@@ -147,7 +117,7 @@ void expect_same_mesh(const TriMesh& a, const TriMesh& b, double tolerance)
 TEST(TriMeshIo, round_trips_obj_off_and_ply_exactly)
 {
     TempDir dir;
-    const TriMesh sphere = octahedron_sphere();
+    const TriMesh sphere = test::octahedron_sphere(2);
     for (const char* name : {"sphere.obj", "sphere.off", "sphere.ply"}) {
         write_tri_mesh(dir / name, sphere);
         const TriMeshRead read = read_tri_mesh(dir / name);
@@ -160,7 +130,7 @@ TEST(TriMeshIo, round_trips_obj_off_and_ply_exactly)
 TEST(TriMeshIo, round_trips_binary_stl_to_float_precision)
 {
     TempDir dir;
-    const TriMesh sphere = octahedron_sphere();
+    const TriMesh sphere = test::octahedron_sphere(2);
     write_tri_mesh(dir / "sphere.stl", sphere);
     EXPECT_EQ(fs::file_size(dir / "sphere.stl"), 84 + 50 * sphere.triangles.size());
     const TriMesh read = read_tri_mesh(dir / "sphere.stl").mesh;

@@ -16,15 +16,6 @@ nlohmann::json valence_json(const std::map<int, int>& histogram)
     return j;
 }
 
-std::string fixed(double x, int digits)
-{
-    std::ostringstream s;
-    s.imbue(std::locale::classic());
-    s.precision(digits);
-    s << std::fixed << x;
-    return s.str();
-}
-
 std::string general(double x)
 {
     std::ostringstream s;
@@ -44,7 +35,7 @@ std::string quality_report_json(const QualityReport& r)
     nlohmann::json histogram = nlohmann::json::object();
     histogram["<=0"] = r.sj_histogram[0];
     for (int i = 1; i <= 10; ++i) {
-        histogram[fixed(0.1 * (i - 1), 1) + "-" + fixed(0.1 * i, 1)] = r.sj_histogram[i];
+        histogram[fixed_text(0.1 * (i - 1), 1) + "-" + fixed_text(0.1 * i, 1)] = r.sj_histogram[i];
     }
     j["scaled_jacobian"] = {{"min", r.min_sj},
                             {"mean", r.mean_sj},
@@ -95,10 +86,10 @@ std::string quality_report_text(const QualityReport& r)
     std::ostringstream s;
     s.imbue(std::locale::classic());
     s << "hexes " << r.n_hexes << ", points " << r.n_points << "\n";
-    s << "scaled Jacobian: min " << fixed(r.min_sj, 4) << ", mean " << fixed(r.mean_sj, 4)
+    s << "scaled Jacobian: min " << fixed_text(r.min_sj, 4) << ", mean " << fixed_text(r.mean_sj, 4)
       << ", inverted " << r.n_inverted << "\n";
     s << "histogram: <=0 " << r.sj_histogram[0];
-    for (int i = 1; i <= 10; ++i) s << " | " << fixed(0.1 * (i - 1), 1) << "+ " << r.sj_histogram[i];
+    for (int i = 1; i <= 10; ++i) s << " | " << fixed_text(0.1 * (i - 1), 1) << "+ " << r.sj_histogram[i];
     s << "\n";
     const BoundaryTopology& b = r.boundary;
     s << "conforming " << (r.is_conforming() ? "yes" : "no") << ", components " << r.n_components
@@ -112,6 +103,15 @@ std::string quality_report_text(const QualityReport& r)
           << "% of bbox diagonal, Hausdorff " << general(d.hausdorff / diag * 100) << "%\n";
     }
     s << (r.is_valid() ? "valid" : "INVALID") << "\n";
+    return s.str();
+}
+
+std::string fixed_text(double x, int digits)
+{
+    std::ostringstream s;
+    s.imbue(std::locale::classic());
+    s.precision(digits);
+    s << std::fixed << x;
     return s.str();
 }
 

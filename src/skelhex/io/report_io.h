@@ -14,4 +14,7 @@ std::string quality_report_json(const QualityReport& report);
 /// The report as a short human-readable summary, a few lines.
 std::string quality_report_text(const QualityReport& report);
 
+/// x with `digits` digits after the point, whatever the global locale.
+std::string fixed_text(double x, int digits);
+
 }  // namespace skelhex

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <bit>
 #include <cerrno>
 #include <charconv>
@@ -13,7 +12,6 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
-#include <random>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -23,6 +21,7 @@
 #include <Eigen/Geometry>
 
 #include "skelhex/core/error.h"
+#include "skelhex/io/atomic_file.h"
 
 namespace skelhex {
 namespace {
@@ -957,41 +956,6 @@ std::string stl_bytes(const TriMesh& mesh)
     return out;
 }
 
-fs::path temporary_path(const fs::path& path)
-{
-    static std::atomic<unsigned> counter{0};
-    std::random_device device;
-    const std::string name = "." + path.filename().string() + ".tmp" + std::to_string(device()) +
-                             "_" + std::to_string(counter++);
-    return path.parent_path() / name;
-}
-
-void write_atomically(const fs::path& path, const std::string& bytes)
-{
-    const fs::path temporary = temporary_path(path);
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        if (!out) {
-            throw IoError("cannot write " + path.string() + ": " +
-                          std::generic_category().message(errno));
-        }
-        out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-        out.close();
-        if (!out) {
-            std::error_code ignored;
-            fs::remove(temporary, ignored);
-            throw IoError("cannot write " + path.string() + ": write failed");
-        }
-    }
-    std::error_code ec;
-    fs::rename(temporary, path, ec);
-    if (ec) {
-        std::error_code ignored;
-        fs::remove(temporary, ignored);
-        throw IoError("cannot write " + path.string() + ": " + ec.message());
-    }
-}
-
 }  // namespace
 
 TriMeshRead read_tri_mesh(const std::filesystem::path& path)
@@ -1025,13 +989,13 @@ void write_tri_mesh(const std::filesystem::path& path, const TriMesh& mesh)
     }
     const std::string ext = lower_extension(path);
     if (ext == ".obj") {
-        write_atomically(path, obj_text(mesh));
+        write_text_file(path, obj_text(mesh));
     } else if (ext == ".off") {
-        write_atomically(path, off_text(mesh));
+        write_text_file(path, off_text(mesh));
     } else if (ext == ".ply") {
-        write_atomically(path, ply_bytes(mesh));
+        write_text_file(path, ply_bytes(mesh));
     } else if (ext == ".stl") {
-        write_atomically(path, stl_bytes(mesh));
+        write_text_file(path, stl_bytes(mesh));
     } else {
         throw IoError("cannot write " + file + ": unsupported surface format '" + ext +
                       "' (use .obj, .off, .ply or .stl)");

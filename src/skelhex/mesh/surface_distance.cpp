@@ -6,12 +6,12 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
-#include <thread>
 #include <vector>
 
 #include <Eigen/Geometry>
 
 #include "skelhex/core/error.h"
+#include "skelhex/core/parallel.h"
 #include "skelhex/mesh/surface_index.h"
 
 namespace skelhex {
@@ -105,23 +105,15 @@ std::vector<int> spatial_order(const std::vector<Vec3>& points)
     return order;
 }
 
-/// Distances of all points to the surface, spread over the cores; the results do not depend
-/// on the number of threads.
+/// Distances of all points to the surface, in parallel (core/parallel.h); each distance is
+/// computed alone, so the results do not depend on the number of threads.
 std::vector<double> distances(const std::vector<Vec3>& points, const SurfaceIndex& surface)
 {
     const std::vector<int> order = spatial_order(points);
     std::vector<double> d(points.size());
-    const int n_threads =
-        static_cast<int>(std::clamp<unsigned>(std::thread::hardware_concurrency(), 1, 16));
-    auto work = [&](int part) {
-        const std::size_t begin = order.size() * part / n_threads;
-        const std::size_t end = order.size() * (part + 1) / n_threads;
+    parallel_for(order.size(), [&](std::size_t begin, std::size_t end) {
         for (std::size_t i = begin; i < end; ++i) d[order[i]] = surface.distance(points[order[i]]);
-    };
-    std::vector<std::thread> threads;
-    for (int part = 1; part < n_threads; ++part) threads.emplace_back(work, part);
-    work(0);
-    for (std::thread& t : threads) t.join();
+    });
     return d;
 }
 
