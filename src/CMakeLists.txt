@@ -17,6 +17,7 @@ add_library(skelhex
   skelhex/mesh/surface_distance.cpp
   skelhex/mesh/surface_index.cpp
   skelhex/mesh/surface_repair.cpp
+  skelhex/mesh/triangle_bvh.cpp
   skelhex/quality/hex_quality.cpp
   skelhex/quality/quality_report.cpp
   skelhex/stages/build_junction_block.cpp

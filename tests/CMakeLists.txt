@@ -18,6 +18,7 @@ add_executable(skelhex_tests
   prepare_skeleton_test.cpp
   surface_repair_test.cpp
   tri_mesh_io_test.cpp
+  triangle_bvh_test.cpp
   tubular_structure_test.cpp
   surface_index_test.cpp
   threads_test.cpp

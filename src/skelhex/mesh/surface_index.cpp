@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CGAL/AABB_traits.h>
@@ -15,6 +16,7 @@
 
 #include "skelhex/core/assert.h"
 #include "skelhex/core/error.h"
+#include "skelhex/mesh/triangle_bvh.h"
 
 namespace skelhex {
 namespace {
@@ -42,7 +44,8 @@ struct SurfaceIndex::Impl {
     std::vector<Triangle> triangles;  ///< the non-degenerate triangles, which the tree holds
     std::vector<int> triangle_id;     ///< index in the input mesh of each of `triangles`
     std::vector<Vec3> normals;        ///< one per input triangle; zero when degenerate
-    Tree tree;
+    Tree tree;                        ///< for contains and first_hit
+    TriangleBvh bvh;                  ///< for closest points: faster than the tree at those
     double diagonal = 0;
 
     int id(TriangleIterator it) const { return triangle_id[it - triangles.begin()]; }
@@ -61,6 +64,8 @@ SurfaceIndex::SurfaceIndex(const TriMesh& mesh) : impl_(std::make_unique<Impl>()
     Vec3 hi = Vec3::Constant(-INFINITY);
     impl_->normals.reserve(mesh.triangles.size());
     impl_->triangles.reserve(mesh.triangles.size());
+    std::vector<BvhTriangle> bvh_triangles;
+    bvh_triangles.reserve(mesh.triangles.size());
     for (int t = 0; t < static_cast<int>(mesh.triangles.size()); ++t) {
         for (int c : mesh.triangles[t]) {
             if (c < 0 || c >= n) {
@@ -79,6 +84,7 @@ SurfaceIndex::SurfaceIndex(const TriMesh& mesh) : impl_(std::make_unique<Impl>()
         if (triangle.is_degenerate()) continue;
         impl_->triangles.push_back(triangle);
         impl_->triangle_id.push_back(t);
+        bvh_triangles.push_back({{a, b, c}, t});
         for (const Vec3* p : {&a, &b, &c}) {
             lo = lo.cwiseMin(*p);
             hi = hi.cwiseMax(*p);
@@ -87,8 +93,7 @@ SurfaceIndex::SurfaceIndex(const TriMesh& mesh) : impl_(std::make_unique<Impl>()
     if (impl_->triangles.empty()) throw InputError("surface has no non-degenerate triangle");
     impl_->diagonal = (hi - lo).norm();
     impl_->tree.rebuild(impl_->triangles.begin(), impl_->triangles.end());
-    // Built now rather than on the first query, so that concurrent queries only read.
-    impl_->tree.accelerate_distance_queries();
+    impl_->bvh = TriangleBvh(std::move(bvh_triangles));
 }
 
 SurfaceIndex::~SurfaceIndex() = default;
@@ -97,13 +102,13 @@ SurfaceIndex& SurfaceIndex::operator=(SurfaceIndex&&) noexcept = default;
 
 SurfacePoint SurfaceIndex::closest_point(const Vec3& p) const
 {
-    const auto [point, primitive] = impl_->tree.closest_point_and_primitive(to_point(p));
-    return {to_vec(point), impl_->id(primitive)};
+    const BvhHit hit = impl_->bvh.closest(p);
+    return {hit.point, hit.id};
 }
 
 double SurfaceIndex::distance(const Vec3& p) const
 {
-    return std::sqrt(impl_->tree.squared_distance(to_point(p)));
+    return std::sqrt(impl_->bvh.closest(p).squared_distance);
 }
 
 bool SurfaceIndex::contains(const Vec3& p) const

@@ -15,8 +15,9 @@ struct SurfacePoint {
     int triangle = no_index;
 };
 
-/// Spatial queries on a closed triangle surface (an AABB tree). The only place that includes
-/// CGAL's AABB tree; the tree is hidden behind a pimpl. Thread-safe for concurrent queries.
+/// Spatial queries on a closed triangle surface: closest points on our own TriangleBvh, which is
+/// faster at them, and inside tests and ray hits on CGAL's AABB tree. The only place that
+/// includes CGAL's AABB tree; both are hidden behind a pimpl. Thread-safe for concurrent queries.
 class SurfaceIndex {
 public:
     explicit SurfaceIndex(const TriMesh& mesh);

@@ -1,0 +1,172 @@
+// Copyright (c) 2026 the skelhex authors
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "skelhex/mesh/triangle_bvh.h"
+
+#include <algorithm>
+#include <array>
+#include <utility>
+
+namespace skelhex {
+namespace {
+
+constexpr int leaf_size = 4;
+
+/// n / d for 0 <= n <= d, and 0 when d is 0, which rounding can give at a corner.
+double fraction(double n, double d)
+{
+    return d > 0 ? n / d : 0.0;
+}
+
+Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+    const Vec3 ab = b - a;
+    return a + std::clamp(fraction(ab.dot(p - a), ab.squaredNorm()), 0.0, 1.0) * ab;
+}
+
+/// The point of triangle abc closest to p. The signs of a few dot products tell which Voronoi
+/// region of the triangle (a corner, an edge or the face) holds p; see Ericson, Real-Time
+/// Collision Detection, 5.1.5.
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+    const Vec3 ab = b - a;
+    const Vec3 ac = c - a;
+    const Vec3 ap = p - a;
+    const double ab_ap = ab.dot(ap);
+    const double ac_ap = ac.dot(ap);
+    if (ab_ap <= 0 && ac_ap <= 0) return a;
+
+    const Vec3 bp = p - b;
+    const double ab_bp = ab.dot(bp);
+    const double ac_bp = ac.dot(bp);
+    if (ab_bp >= 0 && ac_bp <= ab_bp) return b;
+
+    const Vec3 cp = p - c;
+    const double ab_cp = ab.dot(cp);
+    const double ac_cp = ac.dot(cp);
+    if (ac_cp >= 0 && ab_cp <= ac_cp) return c;
+
+    // The barycentric coordinates of the projection of p into the plane, times |ab x ac|^2: a
+    // non-positive one puts p outside the edge opposite its corner.
+    const double wc = ab_ap * ac_bp - ab_bp * ac_ap;
+    if (wc <= 0 && ab_ap >= 0 && ab_bp <= 0) return a + fraction(ab_ap, ab_ap - ab_bp) * ab;
+
+    const double wb = ab_cp * ac_ap - ab_ap * ac_cp;
+    if (wb <= 0 && ac_ap >= 0 && ac_cp <= 0) return a + fraction(ac_ap, ac_ap - ac_cp) * ac;
+
+    const double wa = ab_bp * ac_cp - ab_cp * ac_bp;
+    const double bc_bp = ac_bp - ab_bp;  // (c - b).(p - b)
+    const double cb_cp = ab_cp - ac_cp;  // (b - c).(p - c)
+    if (wa <= 0 && bc_bp >= 0 && cb_cp >= 0) {
+        return b + fraction(bc_bp, bc_bp + cb_cp) * (c - b);
+    }
+
+    const double sum = wa + wb + wc;
+    if (!(sum > 0)) {
+        // Rounding on a sliver triangle left no region: its closest point is on an edge.
+        const std::array<Vec3, 3> on_edge = {
+            closest_on_segment(p, a, b), closest_on_segment(p, b, c), closest_on_segment(p, c, a)};
+        return *std::min_element(on_edge.begin(), on_edge.end(), [&](const Vec3& s, const Vec3& t) {
+            return (s - p).squaredNorm() < (t - p).squaredNorm();
+        });
+    }
+    return a + (wb / sum) * ab + (wc / sum) * ac;
+}
+
+double squared_distance_to_box(const Vec3& p, const Vec3& lo, const Vec3& hi)
+{
+    return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).squaredNorm();
+}
+
+}  // namespace
+
+TriangleBvh::TriangleBvh(std::vector<BvhTriangle> triangles) : triangles_(std::move(triangles))
+{
+    const int n = static_cast<int>(triangles_.size());
+    if (n == 0) return;
+
+    struct Range {
+        int node, begin, end;
+    };
+
+    std::vector<Range> todo = {{0, 0, n}};
+    nodes_.emplace_back();
+    while (!todo.empty()) {
+        const Range r = todo.back();
+        todo.pop_back();
+        Vec3 lo = Vec3::Constant(INFINITY);
+        Vec3 hi = Vec3::Constant(-INFINITY);
+        Vec3 centroid_lo = lo;
+        Vec3 centroid_hi = hi;
+        for (int i = r.begin; i < r.end; ++i) {
+            const auto& [a, b, c] = triangles_[i].corners;
+            lo = lo.cwiseMin(a).cwiseMin(b).cwiseMin(c);
+            hi = hi.cwiseMax(a).cwiseMax(b).cwiseMax(c);
+            const Vec3 centroid = (a + b + c) / 3;
+            centroid_lo = centroid_lo.cwiseMin(centroid);
+            centroid_hi = centroid_hi.cwiseMax(centroid);
+        }
+        nodes_[r.node].lo = lo;
+        nodes_[r.node].hi = hi;
+        if (r.end - r.begin <= leaf_size) {
+            nodes_[r.node].first = r.begin;
+            nodes_[r.node].count = r.end - r.begin;
+            continue;
+        }
+        int axis = 0;
+        (centroid_hi - centroid_lo).maxCoeff(&axis);
+        // Halving the count keeps the tree balanced, so its depth is at most 32.
+        const int mid = r.begin + (r.end - r.begin) / 2;
+        std::nth_element(triangles_.begin() + r.begin, triangles_.begin() + mid,
+                         triangles_.begin() + r.end,
+                         [axis](const BvhTriangle& s, const BvhTriangle& t) {
+                             const auto& [sa, sb, sc] = s.corners;
+                             const auto& [ta, tb, tc] = t.corners;
+                             return sa[axis] + sb[axis] + sc[axis] < ta[axis] + tb[axis] + tc[axis];
+                         });
+        const int left = static_cast<int>(nodes_.size());
+        nodes_[r.node].first = left;
+        nodes_.emplace_back();
+        nodes_.emplace_back();
+        todo.push_back({left + 1, mid, r.end});
+        todo.push_back({left, r.begin, mid});
+    }
+}
+
+BvhHit TriangleBvh::closest(const Vec3& p) const
+{
+    BvhHit best;
+    if (nodes_.empty()) return best;
+    // Nodes still to visit with the squared distance from p to their box. Each level of the
+    // tree leaves at most one node behind, so 64 entries are plenty.
+    std::array<std::pair<int, double>, 64> stack;
+    int top = 0;
+    stack[top++] = {0, squared_distance_to_box(p, nodes_[0].lo, nodes_[0].hi)};
+    while (top > 0) {
+        const auto [index, box_distance] = stack[--top];
+        if (box_distance >= best.squared_distance) continue;
+        const Node& node = nodes_[index];
+        if (node.count > 0) {
+            for (int i = node.first; i < node.first + node.count; ++i) {
+                const auto& [a, b, c] = triangles_[i].corners;
+                const Vec3 q = closest_on_triangle(p, a, b, c);
+                const double d = (q - p).squaredNorm();
+                if (d < best.squared_distance) best = {q, d, triangles_[i].id};
+            }
+            continue;
+        }
+        int near = node.first;
+        int far = node.first + 1;
+        double near_distance = squared_distance_to_box(p, nodes_[near].lo, nodes_[near].hi);
+        double far_distance = squared_distance_to_box(p, nodes_[far].lo, nodes_[far].hi);
+        if (far_distance < near_distance) {
+            std::swap(near, far);
+            std::swap(near_distance, far_distance);
+        }
+        // The nearer child goes on top, so it is visited first and tightens the bound early.
+        if (far_distance < best.squared_distance) stack[top++] = {far, far_distance};
+        stack[top++] = {near, near_distance};
+    }
+    return best;
+}
+
+}  // namespace skelhex
