@@ -389,6 +389,25 @@ TEST(Untangle, valid_input_stays_valid_and_its_minimum_does_not_decrease)
     }
 }
 
+TEST(Untangle, mean_sweeps_raise_the_mean_and_keep_the_minimum)
+{
+    // Without the worst-hex sweeps after them, the mean sweeps start from the minimum the
+    // other sweeps leave and may not go below it.
+    const Ball ball = tangled_ball(6);
+    UntangleOptions without;
+    without.polish_mean_sweeps = 0;
+    without.polish_iterations = 0;
+    UntangleOptions with = without;
+    with.polish_mean_sweeps = 10;
+    const UntangleResult a = untangle(ball.mesh, ball.is_boundary, ball_sizes(ball), without);
+    const UntangleResult b = untangle(ball.mesh, ball.is_boundary, ball_sizes(ball), with);
+    report("ball, no mean sweeps", a.stats);
+    report("ball, mean sweeps", b.stats);
+    EXPECT_EQ(n_inverted(b.mesh), 0);
+    EXPECT_GE(b.stats.min_sj_after, a.stats.min_sj_after);
+    EXPECT_GT(b.stats.mean_sj_after, a.stats.mean_sj_after + 0.005);
+}
+
 TEST(Untangle, result_is_deterministic)
 {
     const Ball ball = tangled_ball(5);

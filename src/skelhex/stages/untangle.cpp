@@ -428,6 +428,12 @@ bool not_worse(const SjSummary& a, const SjSummary& b)
     return a.n_inverted < b.n_inverted || (a.n_inverted == b.n_inverted && a.min >= b.min);
 }
 
+bool not_worse(const UntangleStats& a, const UntangleStats& b)
+{
+    return not_worse(SjSummary{a.n_inverted_after, a.min_sj_after, a.mean_sj_after},
+                     SjSummary{b.n_inverted_after, b.min_sj_after, b.mean_sj_after});
+}
+
 /// Scaled Jacobian det[a, b, c] / (|a| |b| |c|) and its gradient with respect to a, b, c.
 inline double frame_sj(const Vec3& a, const Vec3& b, const Vec3& c, Vec3& ga, Vec3& gb, Vec3& gc)
 {
@@ -455,7 +461,7 @@ public:
              size_t n_points,
              const std::vector<bool>& is_movable,
              const std::vector<bool>& is_sliding,
-             std::function<Vec3(const Vec3&)> project)
+             std::function<UntangleSurfacePoint(const Vec3&)> project)
         : hexes_(hexes),
           is_movable_(is_movable),
           is_sliding_(is_sliding),
@@ -474,16 +480,30 @@ public:
         }
     }
 
-    /// Runs up to n_sweeps sweeps; returns the number of accepted moves.
-    int run(std::vector<double>& pos, std::vector<double>& sj, int n_sweeps, double fraction)
+    /// Runs up to n_sweeps sweeps over the points of the given fraction of the hexes, worst
+    /// first; returns the number of accepted moves. Each move raises the smallest scaled
+    /// Jacobian around the point, or with raise_mean their sum, without lowering any below the
+    /// minimum over all hexes at the start.
+    int run(std::vector<double>& pos, std::vector<double>& sj, int n_sweeps, double fraction,
+            bool raise_mean = false)
     {
         int n_moves = 0;
         const size_t n_hexes = hexes_.size();
         if (n_hexes == 0) return 0;
+        raise_mean_ = raise_mean;
+        floor_ = *std::min_element(sj.begin(), sj.end());
         const size_t n_worst = std::clamp<size_t>(
             static_cast<size_t>(std::ceil(fraction * static_cast<double>(n_hexes))), 1, n_hexes);
         std::vector<int> order(n_hexes);
         std::vector<char> seen(is_movable_.size(), 0);
+        // A point none of whose hexes changed since its last try would fail again: skip it.
+        std::vector<char> changed(n_hexes, 1), changing(n_hexes, 0);
+        auto touches_change = [&](int v) {
+            for (int k = first_[v]; k < first_[v + 1]; ++k) {
+                if (changed[incident_[k].hex]) return true;
+            }
+            return false;
+        };
         for (int sweep = 0; sweep < n_sweeps; ++sweep) {
             for (size_t h = 0; h < n_hexes; ++h) order[h] = static_cast<int>(h);
             std::partial_sort(
@@ -492,7 +512,7 @@ public:
             std::vector<int> points;
             for (size_t k = 0; k < n_worst; ++k) {
                 for (int v : hexes_[order[k]]) {
-                    if ((is_movable_[v] || is_sliding_[v]) && !seen[v]) {
+                    if ((is_movable_[v] || is_sliding_[v]) && !seen[v] && touches_change(v)) {
                         seen[v] = 1;
                         points.push_back(v);
                     }
@@ -500,7 +520,13 @@ public:
             }
             for (int v : points) seen[v] = 0;
             int n_sweep_moves = 0;
-            for (int v : points) n_sweep_moves += improve_point(pos, sj, v);
+            for (int v : points) {
+                if (!improve_point(pos, sj, v)) continue;
+                ++n_sweep_moves;
+                for (int k = first_[v]; k < first_[v + 1]; ++k) changing[incident_[k].hex] = 1;
+            }
+            changed.swap(changing);
+            std::fill(changing.begin(), changing.end(), 0);
             n_moves += n_sweep_moves;
             if (n_sweep_moves == 0) break;
         }
@@ -520,6 +546,7 @@ private:
         double q = std::numeric_limits<double>::infinity();
         values_.clear();
         grads_.clear();
+        owners_.clear();
         double edge_sum = 0;
         int n_edges = 0;
         for (int k = first_[v]; k < first_[v + 1]; ++k) {
@@ -554,13 +581,32 @@ private:
                 if (direction) {
                     values_.push_back(s);
                     grads_.push_back(g);
+                    owners_.push_back(k);
                 }
             }
         }
         if (direction) {
             Vec3 sum = Vec3::Zero();
-            for (size_t i = 0; i < values_.size(); ++i) {
-                sum += std::exp(-beta * (values_[i] - q)) * grads_[i];
+            if (raise_mean_) {
+                // The gradient of the sum over the hexes of the softmin of each hex's frames.
+                for (size_t i = 0; i < values_.size();) {
+                    size_t end = i;
+                    double hex_min = values_[i];
+                    while (end < values_.size() && owners_[end] == owners_[i])
+                        hex_min = std::min(hex_min, values_[end++]);
+                    Vec3 hex_sum = Vec3::Zero();
+                    double weight_sum = 0;
+                    for (; i < end; ++i) {
+                        const double w = std::exp(-beta * (values_[i] - hex_min));
+                        hex_sum += w * grads_[i];
+                        weight_sum += w;
+                    }
+                    sum += hex_sum / weight_sum;
+                }
+            } else {
+                for (size_t i = 0; i < values_.size(); ++i) {
+                    sum += std::exp(-beta * (values_[i] - q)) * grads_[i];
+                }
             }
             *direction = sum;
             *length = n_edges > 0 ? edge_sum / n_edges : 0;
@@ -584,28 +630,54 @@ private:
             direction /= norm;
             new_sj_.resize(first_[v + 1] - first_[v]);
             double old_min = std::numeric_limits<double>::infinity();
-            for (int k = first_[v]; k < first_[v + 1]; ++k)
+            double old_sum = 0;
+            for (int k = first_[v]; k < first_[v + 1]; ++k) {
                 old_min = std::min(old_min, sj[incident_[k].hex]);
+                old_sum += sj[incident_[k].hex];
+            }
             const Vec3 start = point_at(pos, v);
-            double t = 0.25 * length;
-            bool accepted = false;
-            for (int i = 0; i < n_halvings && !accepted; ++i, t *= 0.5) {
-                point_at(pos, v) = is_sliding_[v] ? project_(Vec3(start + t * direction))
-                                                  : Vec3(start + t * direction);
-                if (!(point_quality(pos, v, nullptr, nullptr) > q0 + min_gain)) continue;
-                bool ok = true;
+            // A sliding point tries positions on the tangent plane, and only one that passes
+            // goes onto the surface (one closest-point query, not one per trial).
+            Vec3 normal = Vec3::Zero();
+            if (is_sliding_[v]) {
+                const UntangleSurfacePoint foot = project_(start);
+                if (foot.normal.squaredNorm() > 0) normal = foot.normal.normalized();
+                direction -= direction.dot(normal) * normal;
+                if (!(direction.norm() > 1e-12)) break;
+                direction.normalize();
+            }
+            auto passes = [&]() {
+                if (!raise_mean_ && !(point_quality(pos, v, nullptr, nullptr) > q0 + min_gain)) {
+                    return false;
+                }
                 double new_min = std::numeric_limits<double>::infinity();
-                for (int k = first_[v]; k < first_[v + 1] && ok; ++k) {
+                double new_sum = 0;
+                for (int k = first_[v]; k < first_[v + 1]; ++k) {
                     const int h = incident_[k].hex;
                     std::array<Vec3, 8> p;
                     for (int j = 0; j < 8; ++j)
                         p[j] = Eigen::Map<const Vec3>(&pos[3 * hexes_[h][j]]);
                     const double s = scaled_jacobian(p).scaled;
-                    if (sj[h] > 0 && s <= 0) ok = false;
+                    if (sj[h] > 0 && s <= 0) return false;
                     new_min = std::min(new_min, s);
+                    new_sum += s;
                     new_sj_[k - first_[v]] = s;
                 }
-                if (ok && new_min >= old_min) accepted = true;
+                return raise_mean_ ? new_min >= std::min(old_min, floor_) && new_sum > old_sum + min_gain
+                                   : new_min >= old_min;
+            };
+            const bool on_plane = is_sliding_[v] && normal.squaredNorm() > 0;
+            double t = 0.25 * length;
+            bool accepted = false;
+            for (int i = 0; i < n_halvings && !accepted; ++i, t *= 0.5) {
+                const Vec3 x = start + t * direction;
+                point_at(pos, v) = is_sliding_[v] && !on_plane ? project_(x).point : x;
+                if (!passes()) continue;
+                if (on_plane) {
+                    point_at(pos, v) = project_(x).point;
+                    if (!passes()) continue;
+                }
+                accepted = true;
             }
             if (!accepted) {
                 point_at(pos, v) = start;
@@ -621,11 +693,14 @@ private:
     const std::vector<std::array<int, 8>>& hexes_;
     const std::vector<bool>& is_movable_;
     const std::vector<bool>& is_sliding_;
-    std::function<Vec3(const Vec3&)> project_;
+    std::function<UntangleSurfacePoint(const Vec3&)> project_;
     std::vector<int> first_;
     std::vector<Incidence> incident_;
+    bool raise_mean_ = false;
+    double floor_ = 0;  ///< raise_mean_: no hex may fall below it
     std::vector<double> values_, new_sj_;  // scratch, reused from point to point
     std::vector<Vec3> grads_;
+    std::vector<int> owners_;  ///< the incidence each of values_ comes from
 };
 
 /// Area-weighted normals of the boundary quads at every point (zero off the boundary).
@@ -756,7 +831,13 @@ UntangleResult Untangler::run()
     for (size_t v = 0; v < n_points; ++v) {
         point_at(pos_, v) = (mesh_.points[v] - origin_) / scale_;
     }
-    problem_.hexes = mesh_.hexes;
+    // Hexes whose corners all stay put add a constant: leave them out.
+    for (const auto& hex : mesh_.hexes) {
+        const bool moves = std::any_of(hex.begin(), hex.end(), [&](int v) {
+            return !is_locked_[v] || (static_cast<size_t>(v) < is_sliding_.size() && is_sliding_[v]);
+        });
+        if (moves) problem_.hexes.push_back(hex);
+    }
     problem_.theta = options_.theta;
     problem_.use_centre_frame = options_.use_centre_frame;
     set_sizes(problem_, target_size_, scale_);
@@ -800,6 +881,8 @@ UntangleResult Untangler::run()
         if (has_surface) refresh_surface();
         double e_prev = problem_.evaluate<false>(pos_.data(), eps, nullptr, min_det);
         const int n_outer = free_points_.empty() ? 0 : options_.max_outer_iterations;
+        int fewest_inverted = std::numeric_limits<int>::max();  // after an iteration (at large ε
+        int fewest_at = 0;                                       // the count may rise at first)
         for (int it = 0; it < n_outer; ++it) {
             if (current.n_inverted == 0 && current.min > options_.min_sj_target) break;
             if (has_surface && it > 0) refresh_surface();
@@ -814,6 +897,12 @@ UntangleResult Untangler::run()
             sj = hex_sjs(problem_.hexes, pos_);
             current = summarise(sj);
             if (current.n_inverted == 0 && current.min > options_.min_sj_target) break;
+            if (current.n_inverted < fewest_inverted) {
+                fewest_inverted = current.n_inverted;
+                fewest_at = it;
+            } else if (it - fewest_at >= options_.stall_iterations) {
+                break;
+            }
             if (min_det > 0 && std::abs(e_prev - e) < energy_converged_rel * std::abs(e)) break;
             const double sigma = std::max(1 - e / e_prev, 0.1);
             const double root = std::sqrt(eps * eps + min_det * min_det);
@@ -851,13 +940,15 @@ UntangleResult Untangler::run()
         std::vector<bool> is_sliding(n_points, false);
         for (size_t v = 0; v < is_sliding_.size(); ++v) is_sliding[v] = is_sliding_[v] && surface_;
         Polisher polisher(problem_.hexes, n_points, is_movable, is_sliding, [this](const Vec3& u) {
-            const Vec3 foot = surface_->closest_on_surface(origin_ + scale_ * u).point;
-            return Vec3((foot - origin_) / scale_);
+            UntangleSurfacePoint foot = surface_->closest_on_surface(origin_ + scale_ * u);
+            foot.point = (foot.point - origin_) / scale_;
+            return foot;
         });
         auto polish = [&](std::vector<double>& pos) {
             std::vector<double> q = hex_sjs(problem_.hexes, pos);
             const int n_moves =
                 polisher.run(pos, q, options_.polish_all_sweeps, 1.0) +
+                polisher.run(pos, q, options_.polish_mean_sweeps, 1.0, true) +
                 polisher.run(pos, q, options_.polish_iterations, options_.polish_fraction);
             return std::pair(summarise(q), n_moves);
         };
@@ -907,6 +998,20 @@ void add_work(UntangleStats& total, const UntangleStats& run)
     total.n_polish_moves += run.n_polish_moves;
 }
 
+/// `points` grown by `rings` rings of hexes.
+std::vector<bool> grow(const HexMesh& mesh, std::vector<bool> points, int rings)
+{
+    for (int ring = 0; ring < rings; ++ring) {
+        std::vector<bool> grown = points;
+        for (const auto& hex : mesh.hexes) {
+            if (std::none_of(hex.begin(), hex.end(), [&](int v) { return points[v]; })) continue;
+            for (int v : hex) grown[v] = true;
+        }
+        points = std::move(grown);
+    }
+    return points;
+}
+
 /// The points of the hexes of scaled Jacobian <= threshold and of the hexes within `rings`
 /// rings of them.
 std::vector<bool> near_poor(const HexMesh& mesh, int rings, double threshold)
@@ -917,19 +1022,15 @@ std::vector<bool> near_poor(const HexMesh& mesh, int rings, double threshold)
         if (sj[h] > threshold) continue;
         for (int v : mesh.hexes[h]) near[v] = true;
     }
-    for (int ring = 0; ring < rings; ++ring) {
-        std::vector<bool> grown = near;
-        for (const auto& hex : mesh.hexes) {
-            if (std::none_of(hex.begin(), hex.end(), [&](int v) { return near[v]; })) continue;
-            for (int v : hex) grown[v] = true;
-        }
-        near = std::move(grown);
-    }
-    return near;
+    return grow(mesh, std::move(near), rings);
 }
 
 /// Rings of hexes around the inverted ones whose surface points the first release frees.
 constexpr int release_rings = 2;
+
+/// Rings of hexes around the released points that a later run may move; the rest of the mesh,
+/// optimised by the first run, stays put.
+constexpr int active_rings = 3;
 
 }  // namespace
 
@@ -939,7 +1040,9 @@ UntangleResult untangle(const HexMesh& mesh,
                         const UntangleOptions& options)
 {
     check_input(mesh, is_locked, target_size);
-    return Untangler(mesh, is_locked, target_size, nullptr, {}, options).run();
+    UntangleOptions patient = options;  // no release follows: no stall stop
+    patient.stall_iterations = options.max_outer_iterations;
+    return Untangler(mesh, is_locked, target_size, nullptr, {}, patient).run();
 }
 
 UntangleResult untangle(const HexMesh& mesh,
@@ -962,10 +1065,20 @@ UntangleResult untangle(const HexMesh& mesh,
 
     const size_t n_points = mesh.points.size();
     UntangleStats work;  // iteration counts over every run
-    auto run = [&](const HexMesh& start, const std::vector<bool>& held) {
+    // One run with the `held` surface points sliding on S; only the `active` points (all when
+    // empty) move.
+    auto run = [&](const HexMesh& start, const std::vector<bool>& held,
+                   const std::vector<bool>& active = {}, const UntangleOptions* run_options = nullptr) {
         std::vector<bool> locked = is_locked;
-        for (size_t v = 0; v < n_points; ++v) locked[v] = locked[v] || held[v];
-        UntangleResult r = Untangler(start, locked, target_size, &surface, held, options).run();
+        std::vector<bool> sliding = held;
+        for (size_t v = 0; v < n_points; ++v) {
+            const bool moves = active.empty() || active[v];
+            locked[v] = locked[v] || held[v] || !moves;
+            sliding[v] = sliding[v] && moves;
+        }
+        UntangleResult r =
+            Untangler(start, locked, target_size, &surface, sliding, run_options ? *run_options : options)
+                .run();
         add_work(work, r.stats);
         for (size_t v = 0; v < n_points; ++v) {
             r.stats.n_released_points += surface.on_surface[v] && !is_locked[v] && !held[v];
@@ -1001,25 +1114,33 @@ UntangleResult untangle(const HexMesh& mesh,
     work.min_sj_untangled = best.stats.min_sj_untangled;
     bool any_released = false;
     for (int round = 0; round < options.release_rounds && best.stats.n_inverted_after > 0; ++round) {
-        const std::vector<bool> near = near_poor(best.mesh, release_rings << round, 0);
+        const int rings = release_rings << round;
+        const std::vector<bool> near = near_poor(best.mesh, rings, 0);
         for (size_t v = 0; v < n_points; ++v) {
             any_released = any_released || (held[v] && near[v]);
             held[v] = held[v] && !near[v];
         }
-        UntangleResult next = run(best.mesh, held);
+        UntangleResult next = run(best.mesh, held, near_poor(best.mesh, rings + active_rings, 0));
         if (next.stats.n_inverted_after <= best.stats.n_inverted_after) best = std::move(next);
     }
     // Released points end near S, not on it: snap them and hold every surface point once more,
-    // kept unless it leaves more hexes inverted.
+    // kept unless it leaves more hexes inverted or lowers a minimum scaled Jacobian that is
+    // below release_below_sj.
     auto snap_and_hold = [&]() {
         if (!options.final_projection) return;
         HexMesh projected = best.mesh;
+        std::vector<bool> released(n_points, false);
         for (size_t v = 0; v < n_points; ++v) {
+            released[v] = surface.on_surface[v] && !is_locked[v] && !held[v];
             held[v] = surface.on_surface[v] && !is_locked[v];
             if (held[v]) projected.points[v] = surface.closest_on_surface(projected.points[v]).point;
         }
-        UntangleResult held_run = run(projected, held);
-        if (held_run.stats.n_inverted_after <= best.stats.n_inverted_after) best = std::move(held_run);
+        UntangleResult held_run = run(projected, held, grow(best.mesh, released, active_rings));
+        const bool fair = held_run.stats.min_sj_after >= options.release_below_sj;
+        if (not_worse(held_run.stats, best.stats) ||
+            (fair && held_run.stats.n_inverted_after <= best.stats.n_inverted_after)) {
+            best = std::move(held_run);
+        }
     };
     // Failing that, the released points are snapped onto S wherever that lowers no hex below
     // the minimum scaled Jacobian: all at once, then the points of every hex that fell below it
@@ -1060,9 +1181,11 @@ UntangleResult untangle(const HexMesh& mesh,
         // rounds raise the minimum little and cost the fit to S).
         if (best.stats.min_sj_after < options.release_below_sj) {
             std::vector<bool> freer = held;
-            const std::vector<bool> near = near_poor(best.mesh, release_rings, options.release_below_sj);
+            const double below = options.release_below_sj;
+            const std::vector<bool> near = near_poor(best.mesh, release_rings, below);
             for (size_t v = 0; v < n_points; ++v) freer[v] = freer[v] && !near[v];
-            UntangleResult next = run(best.mesh, freer);
+            UntangleResult next =
+                run(best.mesh, freer, near_poor(best.mesh, release_rings + active_rings, below));
             if (next.stats.n_inverted_after == 0) snap_where_harmless(next);
             if (next.stats.n_inverted_after == 0 && next.stats.min_sj_after > best.stats.min_sj_after) {
                 best = std::move(next);
@@ -1071,8 +1194,11 @@ UntangleResult untangle(const HexMesh& mesh,
         return finish(std::move(best));
     }
 
-    // Last resort: every surface point free and attracted, then snapped and held.
-    UntangleResult free_run = run(mesh, std::vector<bool>(n_points, false));
+    // Last resort: every surface point free and attracted, with no stall stop, then snapped and
+    // held.
+    UntangleOptions patient = options;
+    patient.stall_iterations = options.max_outer_iterations;
+    UntangleResult free_run = run(mesh, std::vector<bool>(n_points, false), {}, &patient);
     if (free_run.stats.n_inverted_after < best.stats.n_inverted_after) best = std::move(free_run);
     snap_and_hold();
     return finish(std::move(best));

@@ -36,6 +36,9 @@ struct SurfaceAttraction {
 /// Parameters of untangle(). Lengths are relative to the per-point target size h.
 struct UntangleOptions {
     int max_outer_iterations = 100;  ///< ε updates of the untangling phase
+    int stall_iterations = 20;       ///< surface mode: or once the count of inverted hexes has
+                                     ///< not fallen below its lowest for this many outer
+                                     ///< iterations (a release round follows)
     int max_lbfgs_iterations = 300;  ///< L-BFGS iterations per outer iteration
     double theta = 0.5;              ///< shape (0) vs volume (1) balance of the energy
     double min_sj_target = 0.0;      ///< untangling ends once every hex has scaled Jacobian above
@@ -46,7 +49,9 @@ struct UntangleOptions {
                                      ///< iteration over the last 10 iterations
     int smooth_iterations = 2;       ///< outer iterations at ε = 1e-10 after untangling
     int polish_all_sweeps = 2;       ///< sweeps of the local max-min scaled Jacobian vertex update
-                                     ///< over every hex (raises the mean), then
+                                     ///< over every hex, then
+    int polish_mean_sweeps = 10;     ///< sweeps over every hex of a local update that raises the
+                                     ///< sum of the scaled Jacobians (not below their minimum), then
     int polish_iterations = 8;       ///< sweeps of it over the worst hexes (raises the minimum)
     double polish_fraction = 0.01;   ///< fraction of the hexes, worst first, whose free points a
                                      ///< sweep moves (at least one hex)
@@ -100,7 +105,8 @@ UntangleResult untangle(const HexMesh& mesh,
 
 /// As above, with the points flagged in `surface.on_surface` kept on a surface: held on it
 /// (sliding in the polish) first, then released near the hexes that stay inverted, where the
-/// attraction pulls them back toward it.
+/// attraction pulls them back toward it. The runs after the first move only the points near
+/// the released ones.
 UntangleResult untangle(const HexMesh& mesh,
                         const std::vector<bool>& is_locked,
                         const std::vector<double>& target_size,
