@@ -617,7 +617,7 @@ private:
     /// A few ascent steps on point v; returns 1 if it moved.
     int improve_point(std::vector<double>& pos, std::vector<double>& sj, int v)
     {
-        constexpr int n_steps = 3;
+        const int n_steps = raise_mean_ ? 1 : 3;
         constexpr int n_halvings = 12;
         constexpr double min_gain = 1e-4;  // smallest scaled Jacobian gain worth a move
         int moved = 0;
@@ -877,7 +877,7 @@ UntangleResult Untangler::run()
         // point has no scale but the volume term's, and at ε = 1 collapsing it to a point costs
         // less than a cube (2θ/ε per frame against 3 - θ): start it at a smaller ε.
         const bool is_anchored = free_points_.size() < n_points || has_surface;
-        double eps = is_anchored ? 1 : 0.1;
+        double eps = is_anchored ? options_.initial_epsilon : 0.1 * options_.initial_epsilon;
         if (has_surface) refresh_surface();
         double e_prev = problem_.evaluate<false>(pos_.data(), eps, nullptr, min_det);
         const int n_outer = free_points_.empty() ? 0 : options_.max_outer_iterations;
@@ -1113,6 +1113,9 @@ UntangleResult untangle(const HexMesh& mesh,
     work.min_sj_before = best.stats.min_sj_before;
     work.min_sj_untangled = best.stats.min_sj_untangled;
     bool any_released = false;
+    // A release round starts from a nearly valid mesh, which a large ε would first unravel.
+    UntangleOptions nearly_valid = options;
+    nearly_valid.initial_epsilon = 0.1 * options.initial_epsilon;
     for (int round = 0; round < options.release_rounds && best.stats.n_inverted_after > 0; ++round) {
         const int rings = release_rings << round;
         const std::vector<bool> near = near_poor(best.mesh, rings, 0);
@@ -1120,7 +1123,8 @@ UntangleResult untangle(const HexMesh& mesh,
             any_released = any_released || (held[v] && near[v]);
             held[v] = held[v] && !near[v];
         }
-        UntangleResult next = run(best.mesh, held, near_poor(best.mesh, rings + active_rings, 0));
+        UntangleResult next =
+            run(best.mesh, held, near_poor(best.mesh, rings + active_rings, 0), &nearly_valid);
         if (next.stats.n_inverted_after <= best.stats.n_inverted_after) best = std::move(next);
     }
     // Released points end near S, not on it: snap them and hold every surface point once more,

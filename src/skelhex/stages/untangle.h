@@ -36,6 +36,7 @@ struct SurfaceAttraction {
 /// Parameters of untangle(). Lengths are relative to the per-point target size h.
 struct UntangleOptions {
     int max_outer_iterations = 100;  ///< ε updates of the untangling phase
+    double initial_epsilon = 1;      ///< ε of the first one (a tenth without any anchor)
     int stall_iterations = 20;       ///< surface mode: or once the count of inverted hexes has
                                      ///< not fallen below its lowest for this many outer
                                      ///< iterations (a release round follows)
