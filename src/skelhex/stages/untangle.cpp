@@ -132,6 +132,29 @@ template <bool with_gradient>
     return energy;
 }
 
+/// The hex corners at every point, in hex order: those of point v are corner[first[v]] to
+/// corner[first[v + 1] - 1], each as 8 h + lv (hex h, local vertex lv).
+struct PointCorners {
+    std::vector<int> first;
+    std::vector<int> corner;
+};
+
+PointCorners point_corners(const std::vector<std::array<int, 8>>& hexes, size_t n_points)
+{
+    PointCorners result;
+    result.first.assign(n_points + 1, 0);
+    for (const auto& hex : hexes) {
+        for (int v : hex) ++result.first[v + 1];
+    }
+    for (size_t v = 0; v < n_points; ++v) result.first[v + 1] += result.first[v];
+    result.corner.resize(result.first[n_points]);
+    std::vector<int> fill(result.first.begin(), result.first.end() - 1);
+    for (size_t h = 0; h < hexes.size(); ++h) {
+        for (int lv = 0; lv < 8; ++lv) result.corner[fill[hexes[h][lv]]++] = static_cast<int>(8 * h + lv);
+    }
+    return result;
+}
+
 /// The optimisation problem in scaled coordinates u = (x - origin) / scale.
 class Problem {
 public:
@@ -235,28 +258,19 @@ private:
     /// grad[v] += the per-hex gradients of the corners at point v, in hex order.
     void gather_gradient(double* grad) const
     {
-        if (first_corner_.empty()) {
+        if (corners_.first.empty()) {
             int n_points = 0;
             for (const auto& hex : hexes) {
                 for (int v : hex) n_points = std::max(n_points, v + 1);
             }
-            first_corner_.assign(n_points + 1, 0);
-            for (const auto& hex : hexes) {
-                for (int v : hex) ++first_corner_[v + 1];
-            }
-            for (int v = 0; v < n_points; ++v) first_corner_[v + 1] += first_corner_[v];
-            corners_.resize(first_corner_[n_points]);
-            std::vector<int> fill(first_corner_.begin(), first_corner_.end() - 1);
-            for (size_t h = 0; h < hexes.size(); ++h) {
-                for (int lv = 0; lv < 8; ++lv) corners_[fill[hexes[h][lv]]++] = static_cast<int>(8 * h + lv);
-            }
+            corners_ = point_corners(hexes, static_cast<size_t>(n_points));
         }
-        const size_t n_points = first_corner_.size() - 1;
+        const size_t n_points = corners_.first.size() - 1;
         parallel_for(n_points, [&](size_t begin, size_t end) {
             for (size_t v = begin; v < end; ++v) {
                 Vec3 sum = Vec3::Zero();
-                for (int k = first_corner_[v]; k < first_corner_[v + 1]; ++k) {
-                    sum += Eigen::Map<const Vec3>(&hex_gradient_[3 * corners_[k]]);
+                for (int k = corners_.first[v]; k < corners_.first[v + 1]; ++k) {
+                    sum += Eigen::Map<const Vec3>(&hex_gradient_[3 * corners_.corner[k]]);
                 }
                 Eigen::Map<Vec3>(grad + 3 * v) += sum;
             }
@@ -265,8 +279,7 @@ private:
 
     // Work buffers of evaluate(), kept between calls.
     mutable std::vector<double> hex_energy_, hex_min_det_, hex_gradient_;
-    mutable std::vector<int> first_corner_;  ///< CSR: corners (8 h + lv) of every point
-    mutable std::vector<int> corners_;
+    mutable PointCorners corners_;
 };
 
 /// Fills the per-hex inverse sizes of a problem.
@@ -465,19 +478,12 @@ public:
         : hexes_(hexes),
           is_movable_(is_movable),
           is_sliding_(is_sliding),
-          project_(std::move(project)),
-          first_(n_points + 1, 0)
+          project_(std::move(project))
     {
-        for (const auto& hex : hexes) {
-            for (int v : hex) ++first_[v + 1];
-        }
-        for (size_t v = 0; v < n_points; ++v) first_[v + 1] += first_[v];
-        incident_.resize(first_[n_points]);
-        std::vector<int> fill(first_.begin(), first_.end() - 1);
-        for (size_t h = 0; h < hexes.size(); ++h) {
-            for (int lv = 0; lv < 8; ++lv)
-                incident_[fill[hexes[h][lv]]++] = {static_cast<int>(h), lv};
-        }
+        PointCorners corners = point_corners(hexes, n_points);
+        first_ = std::move(corners.first);
+        incident_.reserve(corners.corner.size());
+        for (int c : corners.corner) incident_.push_back({c / 8, c % 8});
     }
 
     /// Runs up to n_sweeps sweeps over the points of the given fraction of the hexes, worst
@@ -1025,6 +1031,13 @@ std::vector<bool> near_poor(const HexMesh& mesh, int rings, double threshold)
     return grow(mesh, std::move(near), rings);
 }
 
+/// `options` with the stall stop off, for a run that no release round follows.
+UntangleOptions without_stall_stop(UntangleOptions options)
+{
+    options.stall_iterations = options.max_outer_iterations;
+    return options;
+}
+
 /// Rings of hexes around the inverted ones whose surface points the first release frees.
 constexpr int release_rings = 2;
 
@@ -1040,9 +1053,8 @@ UntangleResult untangle(const HexMesh& mesh,
                         const UntangleOptions& options)
 {
     check_input(mesh, is_locked, target_size);
-    UntangleOptions patient = options;  // no release follows: no stall stop
-    patient.stall_iterations = options.max_outer_iterations;
-    return Untangler(mesh, is_locked, target_size, nullptr, {}, patient).run();
+    // No release follows: no stall stop.
+    return Untangler(mesh, is_locked, target_size, nullptr, {}, without_stall_stop(options)).run();
 }
 
 UntangleResult untangle(const HexMesh& mesh,
@@ -1068,7 +1080,7 @@ UntangleResult untangle(const HexMesh& mesh,
     // One run with the `held` surface points sliding on S; only the `active` points (all when
     // empty) move.
     auto run = [&](const HexMesh& start, const std::vector<bool>& held,
-                   const std::vector<bool>& active = {}, const UntangleOptions* run_options = nullptr) {
+                   const std::vector<bool>& active, const UntangleOptions& run_options) {
         std::vector<bool> locked = is_locked;
         std::vector<bool> sliding = held;
         for (size_t v = 0; v < n_points; ++v) {
@@ -1077,8 +1089,7 @@ UntangleResult untangle(const HexMesh& mesh,
             sliding[v] = sliding[v] && moves;
         }
         UntangleResult r =
-            Untangler(start, locked, target_size, &surface, sliding, run_options ? *run_options : options)
-                .run();
+            Untangler(start, locked, target_size, &surface, sliding, run_options).run();
         add_work(work, r.stats);
         for (size_t v = 0; v < n_points; ++v) {
             r.stats.n_released_points += surface.on_surface[v] && !is_locked[v] && !held[v];
@@ -1108,7 +1119,7 @@ UntangleResult untangle(const HexMesh& mesh,
         snapped.points[v] = surface.closest_on_surface(snapped.points[v]).point;
         held[v] = true;
     }
-    UntangleResult best = run(snapped, held);
+    UntangleResult best = run(snapped, held, {}, options);
     work.n_inverted_before = best.stats.n_inverted_before;
     work.min_sj_before = best.stats.min_sj_before;
     work.min_sj_untangled = best.stats.min_sj_untangled;
@@ -1124,7 +1135,7 @@ UntangleResult untangle(const HexMesh& mesh,
             held[v] = held[v] && !near[v];
         }
         UntangleResult next =
-            run(best.mesh, held, near_poor(best.mesh, rings + active_rings, 0), &nearly_valid);
+            run(best.mesh, held, near_poor(best.mesh, rings + active_rings, 0), nearly_valid);
         if (next.stats.n_inverted_after <= best.stats.n_inverted_after) best = std::move(next);
     }
     // Released points end near S, not on it: snap them and hold every surface point once more,
@@ -1139,7 +1150,7 @@ UntangleResult untangle(const HexMesh& mesh,
             held[v] = surface.on_surface[v] && !is_locked[v];
             if (held[v]) projected.points[v] = surface.closest_on_surface(projected.points[v]).point;
         }
-        UntangleResult held_run = run(projected, held, grow(best.mesh, released, active_rings));
+        UntangleResult held_run = run(projected, held, grow(best.mesh, released, active_rings), options);
         const bool fair = held_run.stats.min_sj_after >= options.release_below_sj;
         if (not_worse(held_run.stats, best.stats) ||
             (fair && held_run.stats.n_inverted_after <= best.stats.n_inverted_after)) {
@@ -1189,7 +1200,7 @@ UntangleResult untangle(const HexMesh& mesh,
             const std::vector<bool> near = near_poor(best.mesh, release_rings, below);
             for (size_t v = 0; v < n_points; ++v) freer[v] = freer[v] && !near[v];
             UntangleResult next =
-                run(best.mesh, freer, near_poor(best.mesh, release_rings + active_rings, below));
+                run(best.mesh, freer, near_poor(best.mesh, release_rings + active_rings, below), options);
             if (next.stats.n_inverted_after == 0) snap_where_harmless(next);
             if (next.stats.n_inverted_after == 0 && next.stats.min_sj_after > best.stats.min_sj_after) {
                 best = std::move(next);
@@ -1200,9 +1211,8 @@ UntangleResult untangle(const HexMesh& mesh,
 
     // Last resort: every surface point free and attracted, with no stall stop, then snapped and
     // held.
-    UntangleOptions patient = options;
-    patient.stall_iterations = options.max_outer_iterations;
-    UntangleResult free_run = run(mesh, std::vector<bool>(n_points, false), {}, &patient);
+    UntangleResult free_run =
+        run(mesh, std::vector<bool>(n_points, false), {}, without_stall_stop(options));
     if (free_run.stats.n_inverted_after < best.stats.n_inverted_after) best = std::move(free_run);
     snap_and_hold();
     return finish(std::move(best));
