@@ -14,6 +14,7 @@ add_executable(skelhex_tests
   skeleton_check_test.cpp
   split_levels_test.cpp
   pillow_test.cpp
+  project_to_surface_test.cpp
   resolution_scaling_test.cpp
   prepare_skeleton_test.cpp
   surface_repair_test.cpp

@@ -71,17 +71,47 @@ public:
 
     const std::vector<int>& boundary_points() const { return points_; }
 
-    // Rays from the skeleton, closest point where a ray fails. Returns the number of fallbacks.
+    // Rays from the skeleton. A ray that goes much farther than its neighbours' has slipped
+    // into another part of the shape; it, and a ray that misses, is replaced by the closest
+    // surface point to where the neighbours' rays suggest it should land. Returns the number
+    // of replaced rays.
     int cast_rays(std::vector<Vec3>& x, const std::vector<Vec3>& origin) const
     {
-        std::vector<char> fell_back(points_.size(), 0);
+        constexpr double no_hit = -1;
+        std::vector<double> reach(x.size(), no_hit);  // origin-to-hit distance, per point
+        std::vector<Vec3> hit(x.size());
         for_each_point([&](std::size_t i) {
             const int v = points_[i];
-            const auto hit = ray_hit(x[v], origin[v]);
-            fell_back[i] = !hit;
-            x[v] = hit ? *hit : index_.closest_point(x[v]).point;
+            if (const auto h = ray_hit(x[v], origin[v])) {
+                hit[v] = *h;
+                reach[v] = (*h - origin[v]).norm();
+            }
         });
-        return static_cast<int>(std::count(fell_back.begin(), fell_back.end(), 1));
+        std::vector<char> replaced(points_.size(), 0);
+        for_each_point([&](std::size_t i) {
+            const int v = points_[i];
+            std::vector<double> around;
+            for (int w : neighbours_[v]) {
+                if (reach[w] != no_hit) around.push_back(reach[w]);
+            }
+            double expected = no_hit;
+            if (!around.empty()) {
+                const auto middle = around.begin() + around.size() / 2;
+                std::nth_element(around.begin(), middle, around.end());
+                expected = *middle;
+            }
+            if (reach[v] != no_hit &&
+                (expected == no_hit || reach[v] <= options_.ray_outlier_factor * expected)) {
+                return;
+            }
+            replaced[i] = 1;
+            const Vec3 dir = (x[v] - origin[v]).normalized();
+            const Vec3 guess = expected == no_hit || !dir.allFinite() ? x[v]
+                                                                      : origin[v] + expected * dir;
+            hit[v] = index_.closest_point(guess).point;
+        });
+        for (int v : points_) x[v] = hit[v];
+        return static_cast<int>(std::count(replaced.begin(), replaced.end(), 1));
     }
 
     // Every point moves toward the mean of its boundary neighbours, tangentially, then back
@@ -150,17 +180,15 @@ private:
         return result;
     }
 
-    // The surface point the ray from origin through p first hits, when it is a valid landing.
+    // The surface point the ray from origin through p first hits, when it hits the surface
+    // from inside.
     std::optional<Vec3> ray_hit(const Vec3& p, const Vec3& origin) const
     {
         const Vec3 dir = p - origin;
-        const double reach = dir.norm();
-        if (!(reach > 0)) return std::nullopt;
-        const auto hit = index_.first_hit(origin, dir / reach);
-        if (hit && (hit->point - origin).norm() <= options_.max_ray_factor * reach &&
-            index_.triangle_normal(hit->triangle).dot(dir) > 0) {
-            return hit->point;
-        }
+        const double length = dir.norm();
+        if (!(length > 0)) return std::nullopt;
+        const auto hit = index_.first_hit(origin, dir / length);
+        if (hit && index_.triangle_normal(hit->triangle).dot(dir) > 0) return hit->point;
         return std::nullopt;
     }
 

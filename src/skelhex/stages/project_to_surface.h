@@ -13,12 +13,12 @@ class SurfaceIndex;
 
 /// Maps the boundary of the hex mesh onto the input surface (paper Sec. 6, ../shared/DESIGN.md
 /// section 6): a ray from the skeleton point each boundary point was built from, through the
-/// point, to the first surface hit (closest point when the ray misses or goes too far), then
-/// tangential relaxation on the surface, and bidirectional matching: every surface triangle pulls
-/// the corners of its closest boundary quad, so that quads cover thin tips and follow
-/// concavities instead of bridging them. Interior points do not move.
+/// point, to the first surface hit (closest point when the ray misses or goes much farther than
+/// its neighbours' rays), then tangential relaxation on the surface, and bidirectional matching:
+/// every surface triangle pulls the corners of its closest boundary quad, so that quads cover
+/// thin tips and follow concavities instead of bridging them. Interior points do not move.
 struct ProjectionOptions {
-    double max_ray_factor = 4;  ///< reject hits farther than this times the origin-to-point distance
+    double ray_outlier_factor = 2;  ///< reject a hit farther than this times its neighbours' median
     int relax_iterations = 10;  ///< rounds of tangential relaxation
     double relax_step = 0.5;    ///< fraction of the move toward the neighbours' mean per round
     int match_iterations = 10;  ///< rounds of bidirectional matching, each followed by relaxation
@@ -28,7 +28,7 @@ struct ProjectionOptions {
 struct ProjectionStats {
     int n_boundary_points = 0;
     int n_ray_hits = 0;          ///< boundary points placed by their ray
-    int n_closest_fallbacks = 0; ///< boundary points placed at the closest surface point
+    int n_closest_fallbacks = 0; ///< boundary points placed by closest point instead
 };
 
 struct ProjectedMesh {

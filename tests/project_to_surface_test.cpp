@@ -1,0 +1,86 @@
+// Copyright (c) 2026 the skelhex authors
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "skelhex/stages/project_to_surface.h"
+
+#include <gtest/gtest.h>
+
+#include "fixtures.h"
+#include "skelhex/mesh/surface_index.h"
+
+namespace skelhex {
+namespace {
+
+// A 2x2x2 grid of half-size `half` centred on the origin, shifted by `shift`.
+HexMesh small_grid(double half, const Vec3& shift)
+{
+    HexMesh grid = test::hex_grid(2, 2, 2);
+    for (Vec3& p : grid.points) p = (p - Vec3(1, 1, 1)) * half + shift;
+    return grid;
+}
+
+ProjectionOptions rays_only()
+{
+    ProjectionOptions options;
+    options.relax_iterations = 0;
+    options.match_iterations = 0;
+    return options;
+}
+
+int index_of(const HexMesh& mesh, const Vec3& p)
+{
+    for (size_t v = 0; v < mesh.points.size(); ++v) {
+        if ((mesh.points[v] - p).norm() < 1e-12) return static_cast<int>(v);
+    }
+    return -1;
+}
+
+TEST(ProjectToSurface, rays_reach_a_surface_far_from_a_small_structure)
+{
+    // The boundary points are a tenth of the way from the skeleton to the surface: every ray
+    // is kept, however far it goes, because its neighbours go as far.
+    const TriMesh sphere = test::octahedron_sphere(4);
+    const SurfaceIndex index(sphere);
+    const HexMesh grid = small_grid(0.1, Vec3::Zero());
+    const std::vector<Vec3> origin(grid.points.size(), Vec3::Zero());
+    const ProjectedMesh projected = project_to_surface(grid, origin, sphere, index, rays_only());
+
+    EXPECT_EQ(projected.stats.n_boundary_points, 26);
+    EXPECT_EQ(projected.stats.n_closest_fallbacks, 0);
+    for (size_t v = 0; v < grid.points.size(); ++v) {
+        const Vec3& before = grid.points[v];
+        const Vec3& after = projected.mesh.points[v];
+        if (!projected.is_boundary[v]) {
+            EXPECT_EQ(after, before);
+            continue;
+        }
+        EXPECT_NEAR(after.norm(), 1, 0.01) << v;
+        EXPECT_GT(after.normalized().dot(before.normalized()), 1 - 1e-9) << v;
+    }
+}
+
+TEST(ProjectToSurface, a_ray_that_runs_up_a_spike_is_replaced)
+{
+    // The north pole pulled out to z = 5 makes a thin spike. The ray of the top centre point
+    // runs up it to about z = 3, three times as far as its neighbours': it lands near the foot
+    // of the spike instead.
+    TriMesh spiked = test::octahedron_sphere(4);
+    for (Vec3& p : spiked.points) {
+        if ((p - Vec3(0, 0, 1)).norm() < 1e-12) p = Vec3(0, 0, 5);
+    }
+    const SurfaceIndex index(spiked);
+    const Vec3 shift(0.001, 0.0013, 0);
+    const HexMesh grid = small_grid(0.1, shift);
+    const std::vector<Vec3> origin(grid.points.size(), Vec3::Zero());
+    const ProjectedMesh projected = project_to_surface(grid, origin, spiked, index, rays_only());
+
+    EXPECT_EQ(projected.stats.n_closest_fallbacks, 1);
+    const int top = index_of(grid, shift + Vec3(0, 0, 0.1));
+    ASSERT_GE(top, 0);
+    const Vec3& landed = projected.mesh.points[top];
+    EXPECT_LT(landed.z(), 1.3);
+    EXPECT_GT(landed.z(), 0.9);
+    EXPECT_NEAR((landed - index.closest_point(landed).point).norm(), 0, 1e-9);
+}
+
+}  // namespace
+}  // namespace skelhex
