@@ -950,23 +950,34 @@ UntangleResult Untangler::run()
             foot.point = (foot.point - origin_) / scale_;
             return foot;
         });
-        auto polish = [&](std::vector<double>& pos) {
+        struct Polished {
+            SjSummary summary;
+            int n_moves = 0;
+        };
+        auto polish = [&](Polisher& p, std::vector<double>& pos) {
             std::vector<double> q = hex_sjs(problem_.hexes, pos);
-            const int n_moves =
-                polisher.run(pos, q, options_.polish_all_sweeps, 1.0) +
-                polisher.run(pos, q, options_.polish_mean_sweeps, 1.0, true) +
-                polisher.run(pos, q, options_.polish_iterations, options_.polish_fraction);
-            return std::pair(summarise(q), n_moves);
+            const int n_moves = p.run(pos, q, options_.polish_all_sweeps, 1.0) +
+                                p.run(pos, q, options_.polish_mean_sweeps, 1.0, true) +
+                                p.run(pos, q, options_.polish_iterations, options_.polish_fraction);
+            return Polished{summarise(q), n_moves};
         };
         if (current.n_inverted > best.n_inverted) pos_ = best_pos;
-        const auto [last, n_last_moves] = polish(pos_);
-        stats_.n_polish_moves = n_last_moves;
-        if (best_pos != pos_) {
-            const auto [kept, n_kept_moves] = polish(best_pos);
-            if (not_worse(kept, last) && !not_worse(last, kept)) {
-                pos_ = std::move(best_pos);
-                stats_.n_polish_moves = n_kept_moves;
+        // The two polishes are independent and each is serial: side by side, the result does
+        // not depend on the thread count.
+        const bool has_best = best_pos != pos_;
+        Polisher other = polisher;
+        Polished last, kept;
+        parallel_for(has_best ? 2 : 1, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) {
+                if (i == 0) last = polish(polisher, pos_);
+                else kept = polish(other, best_pos);
             }
+        });
+        stats_.n_polish_moves = last.n_moves;
+        if (has_best && not_worse(kept.summary, last.summary) &&
+            !not_worse(last.summary, kept.summary)) {
+            pos_ = std::move(best_pos);
+            stats_.n_polish_moves = kept.n_moves;
         }
         stats_.n_evaluations = objective.n_evaluations;
     } else {
