@@ -887,6 +887,7 @@ UntangleResult Untangler::run()
         if (has_surface) refresh_surface();
         double e_prev = problem_.evaluate<false>(pos_.data(), eps, nullptr, min_det);
         const int n_outer = free_points_.empty() ? 0 : options_.max_outer_iterations;
+        std::vector<int> n_inverted_after;  // per outer iteration
         int fewest_inverted = std::numeric_limits<int>::max();  // after an iteration (at large ε
         int fewest_at = 0;                                       // the count may rise at first)
         for (int it = 0; it < n_outer; ++it) {
@@ -903,10 +904,15 @@ UntangleResult Untangler::run()
             sj = hex_sjs(problem_.hexes, pos_);
             current = summarise(sj);
             if (current.n_inverted == 0 && current.min > options_.min_sj_target) break;
+            n_inverted_after.push_back(current.n_inverted);
             if (current.n_inverted < fewest_inverted) {
                 fewest_inverted = current.n_inverted;
                 fewest_at = it;
-            } else if (it - fewest_at >= options_.stall_iterations) {
+            }
+            if (it - fewest_at >= options_.stall_iterations) break;
+            const int k = options_.slow_iterations;
+            if (it >= k && current.n_inverted >= options_.slow_min_inverted &&
+                current.n_inverted > (1 - options_.slow_gain) * n_inverted_after[it - k]) {
                 break;
             }
             if (min_det > 0 && std::abs(e_prev - e) < energy_converged_rel * std::abs(e)) break;
@@ -1046,6 +1052,7 @@ std::vector<bool> near_poor(const HexMesh& mesh, int rings, double threshold)
 UntangleOptions without_stall_stop(UntangleOptions options)
 {
     options.stall_iterations = options.max_outer_iterations;
+    options.slow_iterations = options.max_outer_iterations;
     return options;
 }
 

@@ -39,7 +39,10 @@ struct UntangleOptions {
     double initial_epsilon = 1;      ///< ε of the first one (a tenth without any anchor)
     int stall_iterations = 20;       ///< surface mode: or once the count of inverted hexes has
                                      ///< not fallen below its lowest for this many outer
-                                     ///< iterations (a release round follows)
+                                     ///< iterations (a release round follows),
+    int slow_iterations = 20;        ///< or once it has fallen by less than slow_gain over this
+    double slow_gain = 0.1;          ///< many, while at least slow_min_inverted hexes are
+    int slow_min_inverted = 10;      ///< inverted (held points that cannot untangle them)
     int max_lbfgs_iterations = 300;  ///< L-BFGS iterations per outer iteration
     double theta = 0.5;              ///< shape (0) vs volume (1) balance of the energy
     double min_sj_target = 0.0;      ///< untangling ends once every hex has scaled Jacobian above
