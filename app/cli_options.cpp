@@ -30,6 +30,9 @@ void declare_options(CLI::App& app, CommandLine& line)
     mesh->add_option("--stats", line.mesh.stats, "Write counts, quality and time per stage as JSON");
     mesh->add_option("--dump", line.mesh.dump, "Write every intermediate (skeletons, structures, meshes) to this folder");
     mesh->add_option("--min-sj", line.mesh.min_sj, "Exit with code 4 when some hex has scaled Jacobian <= this value (default 0)");
+    mesh->add_option("--samples", line.mesh.n_samples, "Surface samples per side for the reported distance")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
     mesh->add_option("--threads", line.mesh.threads, "Threads of the parallel loops (default 0: one per core); the mesh does not depend on it")
         ->check(CLI::NonNegativeNumber);
     line.mesh_app = mesh;

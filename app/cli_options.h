@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "skelhex/pipeline.h"
+
 namespace skelhex::cli {
 
 /// `skelhex quality MESH [--surface S] [--json FILE]`
@@ -37,6 +39,7 @@ struct MeshCommand {
     std::string dump;
     std::optional<double> min_sj;
     int threads = 0;  ///< 0: hardware concurrency
+    int n_samples = PipelineOptions{}.report_distance.n_samples;
 };
 
 /// `skelhex skeleton SURFACE [SKELETON] -o OUT.{skel,obj}`

@@ -74,6 +74,7 @@ int run_mesh(const MeshCommand& command)
     options.use_pillow = !command.no_pillow;
     options.resolution_scaling = !command.no_resolution_scaling;
     options.skeleton.recompute_radii = command.recompute_radii;
+    options.report_distance.n_samples = command.n_samples;
     const PipelineResult result = run_pipeline(surface.mesh, skeleton, options, [](const StageReport& stage) {
         log_info(stage.name + ": " + stage.summary + " (" + fixed_text(stage.seconds, 2) + " s, " +
                  fixed_text(stage.peak_rss_mb, 0) + " MB)");

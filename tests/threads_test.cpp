@@ -115,7 +115,8 @@ TEST_F(Threads, whole_pipeline_projection_and_quality_do_not_depend_on_the_threa
         EXPECT_EQ(n_points_differing(projected.mesh.points, reference.projected.mesh.points), 0) << what;
         EXPECT_EQ(projected.stats.n_closest_fallbacks, reference.projected.stats.n_closest_fallbacks) << what;
 
-        expect_same_quality(evaluate_quality(reference.mesh(), example.surface), reference.quality, what);
+        expect_same_quality(evaluate_quality(reference.mesh(), example.surface, PipelineOptions{}.report_distance),
+                            reference.quality, what);
         expect_same_quality(evaluate_quality(reference.projected.mesh), reference_projected_quality, what);
 
         if (n_threads == 1) continue;

@@ -147,7 +147,7 @@ PipelineResult run_pipeline(const TriMesh& surface,
                                  " surface points released (up to ",
                                  us.max_surface_distance_rel, " h off)"));
 
-    r.quality = evaluate_quality(r.optimized.mesh, surface);
+    r.quality = evaluate_quality(r.optimized.mesh, surface, options.report_distance);
     clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));
     return r;
 }

@@ -36,6 +36,10 @@ struct PipelineOptions {
     bool use_pillow = true;  ///< add the padding layer before optimisation
     PillowOptions pillow;
     UntangleOptions untangle;
+    /// The final report's distance to the surface. 50 000 samples a side: on the shared models
+    /// the same Hausdorff distance as with hexcheck's 200 000, the mean within 1 %, at a third
+    /// of the time.
+    SurfaceDistanceOptions report_distance{.n_samples = 50000};
 };
 
 /// What a stage did: for the progress line, the report and --stats.
