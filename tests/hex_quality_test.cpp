@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "skelhex/quality/hex_quality.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <numbers>
 #include <random>
@@ -60,6 +62,25 @@ TEST(HexQuality, non_finite_corner_gives_zero)
     std::array<Vec3, 8> p = unit_cube();
     p[5].y() = std::nan("");
     EXPECT_EQ(scaled_jacobian(p).scaled, 0.0);
+}
+
+TEST(HexQuality, split_into_two_frame_sets_gives_the_same_bits)
+{
+    std::mt19937_64 generator(7);
+    std::uniform_real_distribution<double> offset(-0.45, 0.45);
+    std::uniform_int_distribution<unsigned> mask(0, all_frames);
+    for (int trial = 0; trial < 2000; ++trial) {
+        std::array<Vec3, 8> p = unit_cube();
+        for (Vec3& q : p) q += Vec3(offset(generator), offset(generator), offset(generator));
+        if (trial % 10 == 0) p[trial % 8] = p[(trial + 1) % 8];  // collapsed: degenerate
+        const unsigned frames = mask(generator);
+        const HexJacobian whole = scaled_jacobian(p);
+        const HexJacobian split =
+            scaled_jacobian(p, frames, frames_bound(p, all_frames & ~frames));
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(split.scaled),
+                  std::bit_cast<std::uint64_t>(whole.scaled)) << trial;
+        ASSERT_EQ(split.is_degenerate, whole.is_degenerate) << trial;
+    }
 }
 
 TEST(QualityReport, grid_is_conforming_closed_genus_zero)

@@ -12,9 +12,8 @@ namespace {
 // Verdict's threshold on squared lengths, relative to the squared bbox diagonal of the hex.
 constexpr double null_length_sq_rel = 2.2204460492503131e-15;
 
-}  // namespace
-
-HexJacobian scaled_jacobian(const std::array<Vec3, 8>& p)
+// Verdict's frames: the centre (principal axes) first, then corners 0..7.
+std::array<std::array<Vec3, 3>, 9> jacobian_frames(const std::array<Vec3, 8>& p)
 {
     std::array<std::array<Vec3, 3>, 9> frames;
     frames[0] = {(p[1] - p[0]) + (p[2] - p[3]) + (p[5] - p[4]) + (p[6] - p[7]),
@@ -24,20 +23,48 @@ HexJacobian scaled_jacobian(const std::array<Vec3, 8>& p)
         const auto& f = hex_corner_frames[c];
         frames[c + 1] = {p[f[1]] - p[c], p[f[2]] - p[c], p[f[3]] - p[c]};
     }
+    return frames;
+}
+
+// Adds the frames in the mask to the bound.
+void add_frames(const std::array<Vec3, 8>& p, unsigned mask, FramesBound& bound)
+{
+    const auto frames = jacobian_frames(p);
+    for (int i = 0; i < 9; ++i) {
+        if (!(mask >> i & 1)) continue;
+        const auto& [a, b, c] = frames[i];
+        const double la = a.squaredNorm(), lb = b.squaredNorm(), lc = c.squaredNorm();
+        bound.min_length_sq = std::min({bound.min_length_sq, la, lb, lc});
+        bound.min_sj = std::min(bound.min_sj, a.dot(b.cross(c)) / std::sqrt(la * lb * lc));
+    }
+}
+
+}  // namespace
+
+HexJacobian scaled_jacobian(const std::array<Vec3, 8>& p)
+{
+    return scaled_jacobian(p, all_frames, {});
+}
+
+FramesBound frames_bound(const std::array<Vec3, 8>& p, unsigned frames)
+{
+    FramesBound bound;
+    add_frames(p, frames, bound);
+    return bound;
+}
+
+HexJacobian scaled_jacobian(const std::array<Vec3, 8>& p, unsigned frames,
+                            const FramesBound& others)
+{
     Vec3 lo = p[0], hi = p[0];
     for (const Vec3& q : p) {
         if (!q.allFinite()) return {0, true};
         lo = lo.cwiseMin(q);
         hi = hi.cwiseMax(q);
     }
-    const double null_length_sq = null_length_sq_rel * (hi - lo).squaredNorm();
-
-    HexJacobian result{std::numeric_limits<double>::infinity(), false};
-    for (const auto& [a, b, c] : frames) {
-        const double la = a.squaredNorm(), lb = b.squaredNorm(), lc = c.squaredNorm();
-        if (std::min({la, lb, lc}) <= null_length_sq) result.is_degenerate = true;
-        result.scaled = std::min(result.scaled, a.dot(b.cross(c)) / std::sqrt(la * lb * lc));
-    }
+    FramesBound bound = others;
+    add_frames(p, frames, bound);
+    HexJacobian result{bound.min_sj, bound.min_length_sq <= null_length_sq_rel * (hi - lo).squaredNorm()};
     if (result.is_degenerate || !std::isfinite(result.scaled)) result.scaled = 0;
     return result;
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "skelhex/mesh/hex_mesh.h"
@@ -21,6 +22,22 @@ struct HexJacobian {
 
 /// Scaled Jacobian of the hex with corners p (VTK order).
 HexJacobian scaled_jacobian(const std::array<Vec3, 8>& p);
+
+/// The 9 frames in a bit mask: bit 0 the centre frame, bit c + 1 the frame of corner c.
+constexpr unsigned all_frames = 0x1ff;
+
+/// What some frames of a hex contribute to its scaled Jacobian.
+struct FramesBound {
+    double min_sj = INFINITY;         ///< smallest det[a, b, c] / (|a| |b| |c|)
+    double min_length_sq = INFINITY;  ///< smallest squared edge or axis length
+};
+
+FramesBound frames_bound(const std::array<Vec3, 8>& p, unsigned frames);
+
+/// scaled_jacobian(p), bit for bit, from the frames in `frames` and the bound of the others:
+/// a caller that moves one corner need not recompute the frames that do not contain it.
+HexJacobian scaled_jacobian(const std::array<Vec3, 8>& p, unsigned frames,
+                            const FramesBound& others);
 
 /// Scaled Jacobian of every hex of a mesh.
 std::vector<double> scaled_jacobians(const HexMesh& mesh);

@@ -62,6 +62,18 @@ inline Vec3 centre_axis(const Vec3 (&p)[8], int k)
     return (p[4] + p[5] + p[6] + p[7]) - (p[0] + p[1] + p[2] + p[3]);
 }
 
+/// The frames (bit mask as in hex_quality.h) that contain local corner lv: the centre, its own
+/// and those of its 3 neighbours.
+unsigned frames_containing(int lv)
+{
+    unsigned mask = 1;
+    for (int c = 0; c < 8; ++c) {
+        const auto& f = hex_corner_frames[c];
+        if (f[0] == lv || f[1] == lv || f[2] == lv || f[3] == lv) mask |= 1u << (c + 1);
+    }
+    return mask;
+}
+
 /// First guess of x^(-1/3) for x > 0 from the bits of x, relative error < 3.5 %; four Newton
 /// steps y *= (4 - x y³) / 3 then give full double precision without a division (std::cbrt
 /// would dominate the energy).
@@ -447,6 +459,13 @@ bool not_worse(const UntangleStats& a, const UntangleStats& b)
                      SjSummary{b.n_inverted_after, b.min_sj_after, b.mean_sj_after});
 }
 
+/// Scaled Jacobian det[a, b, c] / (|a| |b| |c|), the same bits as frame_sj's.
+inline double frame_value(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+    const double l = std::sqrt(a.squaredNorm() * b.squaredNorm() * c.squaredNorm());
+    return l > 0 ? a.dot(b.cross(c)) / l : 0;
+}
+
 /// Scaled Jacobian det[a, b, c] / (|a| |b| |c|) and its gradient with respect to a, b, c.
 inline double frame_sj(const Vec3& a, const Vec3& b, const Vec3& c, Vec3& ga, Vec3& gb, Vec3& gc)
 {
@@ -572,6 +591,10 @@ private:
                                                   : -1;
                     if (slot < 0) continue;
                     const Vec3 a = p[f[1]] - p[c], b = p[f[2]] - p[c], d = p[f[3]] - p[c];
+                    if (!direction) {
+                        q = std::min(q, frame_value(a, b, d));
+                        continue;
+                    }
                     s = frame_sj(a, b, d, ga, gb, gc);
                     g = slot == 0 ? Vec3(-(ga + gb + gc)) : slot == 1 ? ga : slot == 2 ? gb : gc;
                     if (slot == 0) {
@@ -579,12 +602,16 @@ private:
                         n_edges += 3;
                     }
                 } else {
-                    s = frame_sj(centre_axis(p, 0), centre_axis(p, 1), centre_axis(p, 2), ga, gb,
-                                 gc);
+                    const Vec3 a = centre_axis(p, 0), b = centre_axis(p, 1), d = centre_axis(p, 2);
+                    if (!direction) {
+                        q = std::min(q, frame_value(a, b, d));
+                        continue;
+                    }
+                    s = frame_sj(a, b, d, ga, gb, gc);
                     g = centre_sign[0][lv] * ga + centre_sign[1][lv] * gb + centre_sign[2][lv] * gc;
                 }
                 q = std::min(q, s);
-                if (direction) {
+                {
                     values_.push_back(s);
                     grads_.push_back(g);
                     owners_.push_back(k);
@@ -626,6 +653,12 @@ private:
         const int n_steps = raise_mean_ ? 1 : 3;
         constexpr int n_halvings = 12;
         constexpr double min_gain = 1e-4;  // smallest scaled Jacobian gain worth a move
+        // Only v moves: the frames of its hexes that do not contain it are measured once.
+        fixed_.clear();
+        for (int k = first_[v]; k < first_[v + 1]; ++k) {
+            fixed_.push_back(frames_bound(corners_of(pos, incident_[k].hex),
+                                          all_frames & ~frames_containing(incident_[k].lv)));
+        }
         int moved = 0;
         for (int step = 0; step < n_steps; ++step) {
             Vec3 direction;
@@ -659,11 +692,10 @@ private:
                 double new_min = std::numeric_limits<double>::infinity();
                 double new_sum = 0;
                 for (int k = first_[v]; k < first_[v + 1]; ++k) {
-                    const int h = incident_[k].hex;
-                    std::array<Vec3, 8> p;
-                    for (int j = 0; j < 8; ++j)
-                        p[j] = Eigen::Map<const Vec3>(&pos[3 * hexes_[h][j]]);
-                    const double s = scaled_jacobian(p).scaled;
+                    const auto [h, lv] = incident_[k];
+                    const double s = scaled_jacobian(corners_of(pos, h), frames_containing(lv),
+                                                     fixed_[k - first_[v]])
+                                         .scaled;
                     if (sj[h] > 0 && s <= 0) return false;
                     new_min = std::min(new_min, s);
                     new_sum += s;
@@ -696,6 +728,13 @@ private:
         return moved;
     }
 
+    std::array<Vec3, 8> corners_of(const std::vector<double>& pos, int h) const
+    {
+        std::array<Vec3, 8> p;
+        for (int j = 0; j < 8; ++j) p[j] = Eigen::Map<const Vec3>(&pos[3 * hexes_[h][j]]);
+        return p;
+    }
+
     const std::vector<std::array<int, 8>>& hexes_;
     const std::vector<bool>& is_movable_;
     const std::vector<bool>& is_sliding_;
@@ -707,6 +746,7 @@ private:
     std::vector<double> values_, new_sj_;  // scratch, reused from point to point
     std::vector<Vec3> grads_;
     std::vector<int> owners_;  ///< the incidence each of values_ comes from
+    std::vector<FramesBound> fixed_;  ///< per incidence of the point being moved
 };
 
 /// Area-weighted normals of the boundary quads at every point (zero off the boundary).
