@@ -12,27 +12,24 @@ namespace {
 // Verdict's threshold on squared lengths, relative to the squared bbox diagonal of the hex.
 constexpr double null_length_sq_rel = 2.2204460492503131e-15;
 
-// Verdict's frames: the centre (principal axes) first, then corners 0..7.
-std::array<std::array<Vec3, 3>, 9> jacobian_frames(const std::array<Vec3, 8>& p)
+// Frame i of Verdict's: 0 the centre (principal axes), c + 1 the three edges leaving corner c.
+std::array<Vec3, 3> jacobian_frame(const std::array<Vec3, 8>& p, int i)
 {
-    std::array<std::array<Vec3, 3>, 9> frames;
-    frames[0] = {(p[1] - p[0]) + (p[2] - p[3]) + (p[5] - p[4]) + (p[6] - p[7]),
-                 (p[2] - p[0]) + (p[3] - p[1]) + (p[6] - p[4]) + (p[7] - p[5]),
-                 (p[4] - p[0]) + (p[5] - p[1]) + (p[6] - p[2]) + (p[7] - p[3])};
-    for (int c = 0; c < 8; ++c) {
-        const auto& f = hex_corner_frames[c];
-        frames[c + 1] = {p[f[1]] - p[c], p[f[2]] - p[c], p[f[3]] - p[c]};
+    if (i == 0) {
+        return {(p[1] - p[0]) + (p[2] - p[3]) + (p[5] - p[4]) + (p[6] - p[7]),
+                (p[2] - p[0]) + (p[3] - p[1]) + (p[6] - p[4]) + (p[7] - p[5]),
+                (p[4] - p[0]) + (p[5] - p[1]) + (p[6] - p[2]) + (p[7] - p[3])};
     }
-    return frames;
+    const auto& f = hex_corner_frames[i - 1];
+    return {p[f[1]] - p[f[0]], p[f[2]] - p[f[0]], p[f[3]] - p[f[0]]};
 }
 
 // Adds the frames in the mask to the bound.
 void add_frames(const std::array<Vec3, 8>& p, unsigned mask, FramesBound& bound)
 {
-    const auto frames = jacobian_frames(p);
     for (int i = 0; i < 9; ++i) {
         if (!(mask >> i & 1)) continue;
-        const auto& [a, b, c] = frames[i];
+        const auto [a, b, c] = jacobian_frame(p, i);
         const double la = a.squaredNorm(), lb = b.squaredNorm(), lc = c.squaredNorm();
         bound.min_length_sq = std::min({bound.min_length_sq, la, lb, lc});
         bound.min_sj = std::min(bound.min_sj, a.dot(b.cross(c)) / std::sqrt(la * lb * lc));
