@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "fixtures.h"
+#include "skelhex/mesh/hex_topology.h"
+#include "skelhex/mesh/surface_distance.h"
 #include "skelhex/mesh/surface_index.h"
 
 namespace skelhex {
@@ -80,6 +82,35 @@ TEST(ProjectToSurface, a_ray_that_runs_up_a_spike_is_replaced)
     EXPECT_LT(landed.z(), 1.3);
     EXPECT_GT(landed.z(), 0.9);
     EXPECT_NEAR((landed - index.closest_point(landed).point).norm(), 0, 1e-9);
+}
+
+// Farthest point of the surface from the boundary of the mesh.
+double surface_to_boundary(const HexMesh& mesh, const TriMesh& surface)
+{
+    const TriMesh boundary = boundary_triangles(mesh, build_topology(mesh).boundary);
+    return surface_distance(surface, boundary).max_a_to_b;
+}
+
+TEST(ProjectToSurface, far_samples_pull_the_boundary_up_a_spike)
+{
+    // The pole of the sphere pulled out to z = 2: the matching draws the boundary of a 4x4x4
+    // grid up the spike, and farther up when samples weigh by their distance to the boundary.
+    TriMesh spiked = test::octahedron_sphere(3);
+    for (Vec3& p : spiked.points) {
+        if ((p - Vec3(0, 0, 1)).norm() < 1e-12) p = Vec3(0, 0, 2);
+    }
+    const SurfaceIndex index(spiked);
+    HexMesh grid = test::hex_grid(4, 4, 4);
+    for (Vec3& p : grid.points) p = (p - Vec3(2, 2, 2)) * 0.2 + Vec3(0.001, 0.0013, 0);
+    const std::vector<Vec3> origin(grid.points.size(), Vec3::Zero());
+
+    ProjectionOptions even;
+    even.far_pull = 0;
+    const ProjectedMesh plain = project_to_surface(grid, origin, spiked, index, even);
+    const ProjectedMesh pulled = project_to_surface(grid, origin, spiked, index);
+    const double gap_plain = surface_to_boundary(plain.mesh, spiked);
+    const double gap_pulled = surface_to_boundary(pulled.mesh, spiked);
+    EXPECT_LT(gap_pulled, 0.95 * gap_plain) << gap_plain << " " << gap_pulled;
 }
 
 }  // namespace

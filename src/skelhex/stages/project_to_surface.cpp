@@ -148,10 +148,16 @@ public:
         });
         std::vector<Vec3> pull(x.size(), Vec3::Zero());
         std::vector<double> weight(x.size(), 0);
+        // A sample far from the boundary (an uncovered tip or lobe) pulls harder.
+        double mean_gap = 0;
+        for (const Share& share : shares) mean_gap += share.gap;
+        mean_gap /= static_cast<double>(std::max<std::size_t>(shares.size(), 1));
         for (std::size_t i = 0; i < samples_.size(); ++i) {
+            const double boost =
+                mean_gap > 0 ? 1 + options_.far_pull * shares[i].gap / mean_gap : 1;
             for (int k = 0; k < 3; ++k) {
-                pull[shares[i].corners[k]] += shares[i].weights[k] * samples_[i].point;
-                weight[shares[i].corners[k]] += shares[i].weights[k];
+                pull[shares[i].corners[k]] += boost * shares[i].weights[k] * samples_[i].point;
+                weight[shares[i].corners[k]] += boost * shares[i].weights[k];
             }
         }
         for_each_point([&](std::size_t i) {
@@ -167,6 +173,7 @@ private:
     struct Share {
         std::array<int, 3> corners{};
         std::array<double, 3> weights{};
+        double gap = 0;  ///< distance from the sample to the boundary
     };
 
     Share share(const SurfaceIndex& boundary, const Sample& s, const std::vector<Vec3>& x) const
@@ -175,7 +182,7 @@ private:
         const auto& t = triangles_[q.triangle];
         const Vec3 lambda = barycentric(q.point, x[t[0]], x[t[1]], x[t[2]]).cwiseMax(0);
         const double total = lambda.sum();
-        Share result{t, {}};
+        Share result{t, {}, (q.point - s.point).norm()};
         for (int k = 0; k < 3; ++k) result.weights[k] = s.weight * lambda[k] / total;
         return result;
     }

@@ -15,14 +15,17 @@ class SurfaceIndex;
 /// section 6): a ray from the skeleton point each boundary point was built from, through the
 /// point, to the first surface hit (closest point when the ray misses or goes much farther than
 /// its neighbours' rays), then tangential relaxation on the surface, and bidirectional matching:
-/// every surface triangle pulls the corners of its closest boundary quad, so that quads cover
-/// thin tips and follow concavities instead of bridging them. Interior points do not move.
+/// every surface triangle pulls the corners of its closest boundary quad, the harder the farther
+/// it is, so that quads cover thin tips and follow concavities instead of bridging them.
+/// Interior points do not move.
 struct ProjectionOptions {
     double ray_outlier_factor = 2;  ///< reject a hit farther than this times its neighbours' median
     int relax_iterations = 10;  ///< rounds of tangential relaxation
     double relax_step = 0.5;    ///< fraction of the move toward the neighbours' mean per round
     int match_iterations = 10;  ///< rounds of bidirectional matching, each followed by relaxation
     double match_step = 0.5;    ///< fraction of the move toward the matched surface centroid
+    double far_pull = 1;        ///< a sample weighs its area times 1 + far_pull d / mean(d), d its
+                                ///< distance to the boundary: uncovered tips and lobes pull harder
 };
 
 struct ProjectionStats {
