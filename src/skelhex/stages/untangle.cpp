@@ -62,17 +62,19 @@ inline Vec3 centre_axis(const Vec3 (&p)[8], int k)
     return (p[4] + p[5] + p[6] + p[7]) - (p[0] + p[1] + p[2] + p[3]);
 }
 
-/// The frames (bit mask as in hex_quality.h) that contain local corner lv: the centre, its own
-/// and those of its 3 neighbours.
-unsigned frames_containing(int lv)
-{
-    unsigned mask = 1;
-    for (int c = 0; c < 8; ++c) {
-        const auto& f = hex_corner_frames[c];
-        if (f[0] == lv || f[1] == lv || f[2] == lv || f[3] == lv) mask |= 1u << (c + 1);
+/// Per local corner lv, the frames (bit mask as in hex_quality.h) that contain it: the centre,
+/// its own and those of its 3 neighbours.
+constexpr std::array<unsigned, 8> frames_containing = [] {
+    std::array<unsigned, 8> masks{};
+    for (int lv = 0; lv < 8; ++lv) {
+        masks[lv] = 1;
+        for (int c = 0; c < 8; ++c) {
+            const auto& f = hex_corner_frames[c];
+            if (f[0] == lv || f[1] == lv || f[2] == lv || f[3] == lv) masks[lv] |= 1u << (c + 1);
+        }
     }
-    return mask;
-}
+    return masks;
+}();
 
 /// First guess of x^(-1/3) for x > 0 from the bits of x, relative error < 3.5 %; four Newton
 /// steps y *= (4 - x y³) / 3 then give full double precision without a division (std::cbrt
@@ -611,11 +613,9 @@ private:
                     g = centre_sign[0][lv] * ga + centre_sign[1][lv] * gb + centre_sign[2][lv] * gc;
                 }
                 q = std::min(q, s);
-                {
-                    values_.push_back(s);
-                    grads_.push_back(g);
-                    owners_.push_back(k);
-                }
+                values_.push_back(s);
+                grads_.push_back(g);
+                owners_.push_back(k);
             }
         }
         if (direction) {
@@ -657,7 +657,7 @@ private:
         fixed_.clear();
         for (int k = first_[v]; k < first_[v + 1]; ++k) {
             fixed_.push_back(frames_bound(corners_of(pos, incident_[k].hex),
-                                          all_frames & ~frames_containing(incident_[k].lv)));
+                                          all_frames & ~frames_containing[incident_[k].lv]));
         }
         int moved = 0;
         for (int step = 0; step < n_steps; ++step) {
@@ -693,7 +693,7 @@ private:
                 double new_sum = 0;
                 for (int k = first_[v]; k < first_[v + 1]; ++k) {
                     const auto [h, lv] = incident_[k];
-                    const double s = scaled_jacobian(corners_of(pos, h), frames_containing(lv),
+                    const double s = scaled_jacobian(corners_of(pos, h), frames_containing[lv],
                                                      fixed_[k - first_[v]])
                                          .scaled;
                     if (sj[h] > 0 && s <= 0) return false;
