@@ -685,7 +685,7 @@ private:
                 if (!(direction.norm() > 1e-12)) break;
                 direction.normalize();
             }
-            auto passes = [&]() {
+            auto passes = [&](double required_gain) {
                 if (!raise_mean_ && !(point_quality(pos, v, nullptr, nullptr) > q0 + min_gain)) {
                     return false;
                 }
@@ -701,19 +701,30 @@ private:
                     new_sum += s;
                     new_sj_[k - first_[v]] = s;
                 }
-                return raise_mean_ ? new_min >= std::min(old_min, floor_) && new_sum > old_sum + min_gain
+                return raise_mean_ ? new_min >= std::min(old_min, floor_) && new_sum > old_sum + required_gain
                                    : new_min >= old_min;
             };
             const bool on_plane = is_sliding_[v] && normal.squaredNorm() > 0;
             double t = 0.25 * length;
+            // Most points that fail to raise the sum fail at every step: one trial at the
+            // smallest step, which must raise it at all, turns them away at the cost of one
+            // trial instead of n_halvings.
+            if (raise_mean_) {
+                const Vec3 x = start + std::ldexp(t, 1 - n_halvings) * direction;
+                point_at(pos, v) = is_sliding_[v] && !on_plane ? project_(x).point : x;
+                if (!passes(0)) {
+                    point_at(pos, v) = start;
+                    break;
+                }
+            }
             bool accepted = false;
             for (int i = 0; i < n_halvings && !accepted; ++i, t *= 0.5) {
                 const Vec3 x = start + t * direction;
                 point_at(pos, v) = is_sliding_[v] && !on_plane ? project_(x).point : x;
-                if (!passes()) continue;
+                if (!passes(min_gain)) continue;
                 if (on_plane) {
                     point_at(pos, v) = project_(x).point;
-                    if (!passes()) continue;
+                    if (!passes(min_gain)) continue;
                 }
                 accepted = true;
             }
