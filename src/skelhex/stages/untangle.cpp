@@ -488,7 +488,8 @@ inline double frame_sj(const Vec3& a, const Vec3& b, const Vec3& c, Vec3& ga, Ve
 }
 
 /// The local max-min scaled Jacobian update of DESIGN §8.2 (polish). Points flagged in
-/// is_sliding move on a surface: every trial position goes through `project`.
+/// is_sliding move on a surface: every trial position goes through `project`, which must be
+/// safe to call from several threads at once.
 class Polisher {
 public:
     Polisher(const std::vector<std::array<int, 8>>& hexes,
@@ -505,6 +506,7 @@ public:
         first_ = std::move(corners.first);
         incident_.reserve(corners.corner.size());
         for (int c : corners.corner) incident_.push_back({c / 8, c % 8});
+        colour_points();
     }
 
     /// Runs up to n_sweeps sweeps over the points of the given fraction of the hexes, worst
@@ -546,10 +548,33 @@ public:
                 }
             }
             for (int v : points) seen[v] = 0;
+            // A sweep over every hex goes colour by colour, worst first within a colour: the
+            // points of a colour share no hex, so they move in parallel, and the result does
+            // not depend on the threads. A sweep over the worst hexes, short, goes in order.
+            const bool by_colour = n_worst == n_hexes;
+            if (by_colour) {
+                std::stable_sort(points.begin(), points.end(),
+                                 [&](int a, int b) { return colour_[a] < colour_[b]; });
+            }
+            std::vector<char> moved(points.size(), 0);
+            for (size_t begin = 0; begin < points.size();) {
+                size_t end = begin + 1;
+                while (by_colour && end < points.size() &&
+                       colour_[points[end]] == colour_[points[begin]]) {
+                    ++end;
+                }
+                parallel_for(end - begin, [&](size_t first, size_t last) {
+                    thread_local Scratch scratch;
+                    for (size_t i = begin + first; i < begin + last; ++i)
+                        moved[i] = static_cast<char>(improve_point(pos, sj, points[i], scratch));
+                });
+                begin = end;
+            }
             int n_sweep_moves = 0;
-            for (int v : points) {
-                if (!improve_point(pos, sj, v)) continue;
+            for (size_t i = 0; i < points.size(); ++i) {
+                if (!moved[i]) continue;
                 ++n_sweep_moves;
+                const int v = points[i];
                 for (int k = first_[v]; k < first_[v + 1]; ++k) changing[incident_[k].hex] = 1;
             }
             changed.swap(changing);
@@ -566,14 +591,42 @@ private:
         int lv;
     };
 
+    /// Buffers of one point's update, reused from point to point.
+    struct Scratch {
+        std::vector<double> values, new_sj;
+        std::vector<Vec3> grads;
+        std::vector<int> owners;          ///< the incidence each of values comes from
+        std::vector<FramesBound> fixed;   ///< per incidence of the point being moved
+    };
+
+    /// Greedy colours, in point order, such that no two points of a hex have the same.
+    void colour_points()
+    {
+        const size_t n_points = first_.size() - 1;
+        colour_.assign(n_points, -1);
+        std::vector<int> taken_by;  // per colour, the last point that found it taken
+        for (size_t v = 0; v < n_points; ++v) {
+            for (int k = first_[v]; k < first_[v + 1]; ++k) {
+                for (int w : hexes_[incident_[k].hex]) {
+                    if (colour_[w] >= 0) taken_by[colour_[w]] = static_cast<int>(v);
+                }
+            }
+            int c = 0;
+            while (c < static_cast<int>(taken_by.size()) && taken_by[c] == static_cast<int>(v)) ++c;
+            if (c == static_cast<int>(taken_by.size())) taken_by.push_back(-1);
+            colour_[v] = c;
+        }
+    }
+
     /// Smallest SJ over the frames of v's hexes that contain v, and a softmin ascent direction.
-    double point_quality(const std::vector<double>& pos, int v, Vec3* direction, double* length)
+    double point_quality(const std::vector<double>& pos, int v, Vec3* direction, double* length,
+                         Scratch& scratch) const
     {
         constexpr double beta = 30;
         double q = std::numeric_limits<double>::infinity();
-        values_.clear();
-        grads_.clear();
-        owners_.clear();
+        scratch.values.clear();
+        scratch.grads.clear();
+        scratch.owners.clear();
         double edge_sum = 0;
         int n_edges = 0;
         for (int k = first_[v]; k < first_[v + 1]; ++k) {
@@ -613,32 +666,32 @@ private:
                     g = centre_sign[0][lv] * ga + centre_sign[1][lv] * gb + centre_sign[2][lv] * gc;
                 }
                 q = std::min(q, s);
-                values_.push_back(s);
-                grads_.push_back(g);
-                owners_.push_back(k);
+                scratch.values.push_back(s);
+                scratch.grads.push_back(g);
+                scratch.owners.push_back(k);
             }
         }
         if (direction) {
             Vec3 sum = Vec3::Zero();
             if (raise_mean_) {
                 // The gradient of the sum over the hexes of the softmin of each hex's frames.
-                for (size_t i = 0; i < values_.size();) {
+                for (size_t i = 0; i < scratch.values.size();) {
                     size_t end = i;
-                    double hex_min = values_[i];
-                    while (end < values_.size() && owners_[end] == owners_[i])
-                        hex_min = std::min(hex_min, values_[end++]);
+                    double hex_min = scratch.values[i];
+                    while (end < scratch.values.size() && scratch.owners[end] == scratch.owners[i])
+                        hex_min = std::min(hex_min, scratch.values[end++]);
                     Vec3 hex_sum = Vec3::Zero();
                     double weight_sum = 0;
                     for (; i < end; ++i) {
-                        const double w = std::exp(-beta * (values_[i] - hex_min));
-                        hex_sum += w * grads_[i];
+                        const double w = std::exp(-beta * (scratch.values[i] - hex_min));
+                        hex_sum += w * scratch.grads[i];
                         weight_sum += w;
                     }
                     sum += hex_sum / weight_sum;
                 }
             } else {
-                for (size_t i = 0; i < values_.size(); ++i) {
-                    sum += std::exp(-beta * (values_[i] - q)) * grads_[i];
+                for (size_t i = 0; i < scratch.values.size(); ++i) {
+                    sum += std::exp(-beta * (scratch.values[i] - q)) * scratch.grads[i];
                 }
             }
             *direction = sum;
@@ -648,26 +701,27 @@ private:
     }
 
     /// A few ascent steps on point v; returns 1 if it moved.
-    int improve_point(std::vector<double>& pos, std::vector<double>& sj, int v)
+    int improve_point(std::vector<double>& pos, std::vector<double>& sj, int v,
+                      Scratch& scratch) const
     {
         const int n_steps = raise_mean_ ? 1 : 3;
         constexpr int n_halvings = 12;
         constexpr double min_gain = 1e-4;  // smallest scaled Jacobian gain worth a move
         // Only v moves: the frames of its hexes that do not contain it are measured once.
-        fixed_.clear();
+        scratch.fixed.clear();
         for (int k = first_[v]; k < first_[v + 1]; ++k) {
-            fixed_.push_back(frames_bound(corners_of(pos, incident_[k].hex),
+            scratch.fixed.push_back(frames_bound(corners_of(pos, incident_[k].hex),
                                           all_frames & ~frames_containing[incident_[k].lv]));
         }
         int moved = 0;
         for (int step = 0; step < n_steps; ++step) {
             Vec3 direction;
             double length;
-            const double q0 = point_quality(pos, v, &direction, &length);
+            const double q0 = point_quality(pos, v, &direction, &length, scratch);
             const double norm = direction.norm();
             if (!(norm > 0) || !(length > 0)) break;
             direction /= norm;
-            new_sj_.resize(first_[v + 1] - first_[v]);
+            scratch.new_sj.resize(first_[v + 1] - first_[v]);
             double old_min = std::numeric_limits<double>::infinity();
             double old_sum = 0;
             for (int k = first_[v]; k < first_[v + 1]; ++k) {
@@ -686,7 +740,8 @@ private:
                 direction.normalize();
             }
             auto passes = [&](double required_gain) {
-                if (!raise_mean_ && !(point_quality(pos, v, nullptr, nullptr) > q0 + min_gain)) {
+                if (!raise_mean_ &&
+                    !(point_quality(pos, v, nullptr, nullptr, scratch) > q0 + min_gain)) {
                     return false;
                 }
                 double new_min = std::numeric_limits<double>::infinity();
@@ -694,12 +749,12 @@ private:
                 for (int k = first_[v]; k < first_[v + 1]; ++k) {
                     const auto [h, lv] = incident_[k];
                     const double s = scaled_jacobian(corners_of(pos, h), frames_containing[lv],
-                                                     fixed_[k - first_[v]])
+                                                     scratch.fixed[k - first_[v]])
                                          .scaled;
                     if (sj[h] > 0 && s <= 0) return false;
                     new_min = std::min(new_min, s);
                     new_sum += s;
-                    new_sj_[k - first_[v]] = s;
+                    scratch.new_sj[k - first_[v]] = s;
                 }
                 return raise_mean_ ? new_min >= std::min(old_min, floor_) && new_sum > old_sum + required_gain
                                    : new_min >= old_min;
@@ -733,7 +788,7 @@ private:
                 break;
             }
             for (int k = first_[v]; k < first_[v + 1]; ++k)
-                sj[incident_[k].hex] = new_sj_[k - first_[v]];
+                sj[incident_[k].hex] = scratch.new_sj[k - first_[v]];
             moved = 1;
         }
         return moved;
@@ -754,10 +809,7 @@ private:
     std::vector<Incidence> incident_;
     bool raise_mean_ = false;
     double floor_ = 0;  ///< raise_mean_: no hex may fall below it
-    std::vector<double> values_, new_sj_;  // scratch, reused from point to point
-    std::vector<Vec3> grads_;
-    std::vector<int> owners_;  ///< the incidence each of values_ comes from
-    std::vector<FramesBound> fixed_;  ///< per incidence of the point being moved
+    std::vector<int> colour_;  ///< per point
 };
 
 /// Area-weighted normals of the boundary quads at every point (zero off the boundary).
