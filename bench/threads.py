@@ -21,7 +21,7 @@ MODELS = {
     "dinopet": ("surfaces/dinopet.obj", "skeletons/dinopet.skel"),
     "big_buddy": ("surfaces/big_buddy.obj", "skeletons/big_buddy.skel"),
 }
-STAGES = ["projection", "untangling", "quality", "total"]
+STAGES = ["projection", "untangling", "optimisation", "quality", "total"]
 
 
 def run(skelhex: Path, data: Path, model: str, threads: int, work: Path):

@@ -37,6 +37,7 @@ add_library(skelhex
   skelhex/stages/smooth_interior.cpp
   skelhex/stages/split_levels.cpp
   skelhex/stages/terminal_cubes.cpp
+  skelhex/stages/raise_worst.cpp
   skelhex/stages/untangle.cpp
 )
 add_library(skelhex::skelhex ALIAS skelhex)

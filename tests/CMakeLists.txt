@@ -15,6 +15,7 @@ add_executable(skelhex_tests
   split_levels_test.cpp
   pillow_test.cpp
   project_to_surface_test.cpp
+  raise_worst_test.cpp
   resolution_scaling_test.cpp
   prepare_skeleton_test.cpp
   surface_repair_test.cpp

@@ -18,6 +18,7 @@
 #include "skelhex/stages/pillow.h"
 #include "skelhex/stages/prepare_skeleton.h"
 #include "skelhex/stages/project_to_surface.h"
+#include "skelhex/stages/raise_worst.h"
 #include "skelhex/stages/untangle.h"
 
 namespace skelhex {
@@ -36,6 +37,7 @@ struct PipelineOptions {
     bool use_pillow = true;  ///< add the padding layer before optimisation
     PillowOptions pillow;
     UntangleOptions untangle;
+    RaiseWorstOptions raise_worst;  ///< rounds = 0 leaves the untangled mesh as it is
     /// The final report's distance to the surface. 50 000 samples a side: on the shared models
     /// the same Hausdorff distance as with hexcheck's 200 000, the mean within 1 %, at a third
     /// of the time.
@@ -62,7 +64,8 @@ struct PipelineResult {
     ProjectedMesh projected;
     HexMesh smoothed;
     PillowResult pillowed;
-    UntangleResult optimized;
+    UntangleResult untangled;
+    RaiseWorstResult optimized;
     QualityReport quality;  ///< of optimized.mesh, the final mesh
     std::vector<StageReport> stages;
 

@@ -34,15 +34,6 @@ constexpr double tiny_epsilon = 1e-10;
 /// Relative energy change under which an outer iteration counts as converged (DESIGN §8.2).
 constexpr double energy_converged_rel = 1e-5;
 
-/// Signs of the 8 corners in Verdict's three principal axes (the centre frame).
-// clang-format off
-constexpr int centre_sign[3][8] = {
-    {-1,  1,  1, -1, -1,  1,  1, -1},
-    {-1, -1,  1,  1, -1, -1,  1,  1},
-    {-1, -1, -1, -1,  1,  1,  1,  1}};
-
-// clang-format on
-
 /// Point v of a flat coordinate array (3 per point).
 inline Eigen::Map<Vec3> point_at(std::vector<double>& pos, size_t v)
 {
@@ -52,14 +43,6 @@ inline Eigen::Map<Vec3> point_at(std::vector<double>& pos, size_t v)
 inline Vec3 point_at(const std::vector<double>& pos, size_t v)
 {
     return Eigen::Map<const Vec3>(&pos[3 * v]);
-}
-
-/// Verdict's principal axis k of a hex: the sum of its four edges along direction k.
-inline Vec3 centre_axis(const Vec3 (&p)[8], int k)
-{
-    if (k == 0) return (p[1] + p[2] + p[5] + p[6]) - (p[0] + p[3] + p[4] + p[7]);
-    if (k == 1) return (p[2] + p[3] + p[6] + p[7]) - (p[0] + p[1] + p[4] + p[5]);
-    return (p[4] + p[5] + p[6] + p[7]) - (p[0] + p[1] + p[2] + p[3]);
 }
 
 /// Per local corner lv, the frames (bit mask as in hex_quality.h) that contain it: the centre,
@@ -237,14 +220,14 @@ private:
         const int n_frames = use_centre_frame ? 9 : 8;
         const std::array<int, 8>& hex = hexes[h];
         const double* ih = &inv_h[9 * h];
-        Vec3 p[8];
+        std::array<Vec3, 8> p;
         for (int i = 0; i < 8; ++i) p[i] = Eigen::Map<const Vec3>(pos + 3 * hex[i]);
         Vec3 e[9][3];
         for (int c = 0; c < 8; ++c) {
             const auto& f = hex_corner_frames[c];
             for (int i = 0; i < 3; ++i) e[c][i] = (p[f[i + 1]] - p[c]) * ih[c];
         }
-        for (int i = 0; i < 3; ++i) e[8][i] = centre_axis(p, i) * ih[8];
+        for (int i = 0; i < 3; ++i) e[8][i] = hex_centre_axis(p, i) * ih[8];
         const double energy = frames_energy<with_gradient>(e, n_frames, eps2, inv_eps2, theta, dmin);
         if constexpr (with_gradient) {
             Vec3 gp[8];
@@ -260,8 +243,8 @@ private:
             if (n_frames == 9) {
                 for (int i = 0; i < 3; ++i) e[8][i] *= ih[8];
                 for (int lv = 0; lv < 8; ++lv) {
-                    gp[lv] += centre_sign[0][lv] * e[8][0] + centre_sign[1][lv] * e[8][1] +
-                              centre_sign[2][lv] * e[8][2];
+                    gp[lv] += hex_centre_sign[0][lv] * e[8][0] + hex_centre_sign[1][lv] * e[8][1] +
+                              hex_centre_sign[2][lv] * e[8][2];
                 }
             }
             for (int i = 0; i < 8; ++i) Eigen::Map<Vec3>(g + 3 * i) = gp[i];
@@ -461,32 +444,6 @@ bool not_worse(const UntangleStats& a, const UntangleStats& b)
                      SjSummary{b.n_inverted_after, b.min_sj_after, b.mean_sj_after});
 }
 
-/// Scaled Jacobian det[a, b, c] / (|a| |b| |c|), the same bits as frame_sj's.
-inline double frame_value(const Vec3& a, const Vec3& b, const Vec3& c)
-{
-    const double l = std::sqrt(a.squaredNorm() * b.squaredNorm() * c.squaredNorm());
-    return l > 0 ? a.dot(b.cross(c)) / l : 0;
-}
-
-/// Scaled Jacobian det[a, b, c] / (|a| |b| |c|) and its gradient with respect to a, b, c.
-inline double frame_sj(const Vec3& a, const Vec3& b, const Vec3& c, Vec3& ga, Vec3& gb, Vec3& gc)
-{
-    const double la = a.squaredNorm(), lb = b.squaredNorm(), lc = c.squaredNorm();
-    const double l = std::sqrt(la * lb * lc);
-    if (!(l > 0)) {
-        ga.setZero();
-        gb.setZero();
-        gc.setZero();
-        return 0;
-    }
-    const Vec3 bc = b.cross(c);
-    const double s = a.dot(bc) / l;
-    ga = bc / l - s * a / la;
-    gb = c.cross(a) / l - s * b / lb;
-    gc = a.cross(b) / l - s * c / lc;
-    return s;
-}
-
 /// The local max-min scaled Jacobian update of DESIGN §8.2 (polish). Points flagged in
 /// is_sliding move on a surface: every trial position goes through `project`, which must be
 /// safe to call from several threads at once.
@@ -631,7 +588,7 @@ private:
         int n_edges = 0;
         for (int k = first_[v]; k < first_[v + 1]; ++k) {
             const auto [h, lv] = incident_[k];
-            Vec3 p[8];
+            std::array<Vec3, 8> p;
             for (int i = 0; i < 8; ++i) p[i] = Eigen::Map<const Vec3>(&pos[3 * hexes_[h][i]]);
             for (int c = 0; c < 9; ++c) {
                 Vec3 g;
@@ -647,23 +604,23 @@ private:
                     if (slot < 0) continue;
                     const Vec3 a = p[f[1]] - p[c], b = p[f[2]] - p[c], d = p[f[3]] - p[c];
                     if (!direction) {
-                        q = std::min(q, frame_value(a, b, d));
+                        q = std::min(q, frame_scaled_jacobian(a, b, d));
                         continue;
                     }
-                    s = frame_sj(a, b, d, ga, gb, gc);
+                    s = frame_scaled_jacobian(a, b, d, ga, gb, gc);
                     g = slot == 0 ? Vec3(-(ga + gb + gc)) : slot == 1 ? ga : slot == 2 ? gb : gc;
                     if (slot == 0) {
                         edge_sum += a.norm() + b.norm() + d.norm();
                         n_edges += 3;
                     }
                 } else {
-                    const Vec3 a = centre_axis(p, 0), b = centre_axis(p, 1), d = centre_axis(p, 2);
+                    const Vec3 a = hex_centre_axis(p, 0), b = hex_centre_axis(p, 1), d = hex_centre_axis(p, 2);
                     if (!direction) {
-                        q = std::min(q, frame_value(a, b, d));
+                        q = std::min(q, frame_scaled_jacobian(a, b, d));
                         continue;
                     }
-                    s = frame_sj(a, b, d, ga, gb, gc);
-                    g = centre_sign[0][lv] * ga + centre_sign[1][lv] * gb + centre_sign[2][lv] * gc;
+                    s = frame_scaled_jacobian(a, b, d, ga, gb, gc);
+                    g = hex_centre_sign[0][lv] * ga + hex_centre_sign[1][lv] * gb + hex_centre_sign[2][lv] * gc;
                 }
                 q = std::min(q, s);
                 scratch.values.push_back(s);

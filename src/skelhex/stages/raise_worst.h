@@ -1,0 +1,52 @@
+// Copyright (c) 2026 the skelhex authors
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <vector>
+
+#include "skelhex/mesh/hex_mesh.h"
+#include "skelhex/stages/untangle.h"
+
+namespace skelhex {
+
+struct RaiseWorstOptions {
+    double fraction = 0.01;    ///< the worst hexes (at least one) whose neighbourhood moves
+    int rings = 2;             ///< rings of hexes around them whose points move with them
+    int rounds = 3;            ///< each round picks the worst hexes again
+    int max_iterations = 100;  ///< L-BFGS iterations per round
+    double sharpness = 50;     ///< β of the soft minima, per unit of scaled Jacobian
+    double mean_weight = 3;    ///< weight of the mean of the hexes' soft minima against the
+                               ///< soft minimum over all of them
+};
+
+struct RaiseWorstStats {
+    double min_sj_before = 0;
+    double min_sj_after = 0;
+    double mean_sj_before = 0;
+    double mean_sj_after = 0;
+    int n_rounds_kept = 0;   ///< rounds that raised the minimum
+    int n_moved_points = 0;  ///< over the kept rounds
+};
+
+struct RaiseWorstResult {
+    HexMesh mesh;
+    RaiseWorstStats stats;
+};
+
+/// Raises the smallest scaled Jacobians of a valid `mesh`, keeping its fit to a surface. The
+/// points around the worst hexes move together, by L-BFGS on an energy of the scaled Jacobians
+/// of every frame (Verdict's 8 corners and centre) of the hexes they touch: minus their soft
+/// minimum, minus `mean_weight` times the mean over the hexes of each hex's soft minimum.
+/// Where a vertex-by-vertex max-min update is stuck, because raising one hex lowers a
+/// neighbour, moving the points together can still raise both. The points flagged
+/// `surface.on_surface` move on the tangent plane at their foot on the surface, then back onto
+/// it. A round is kept only if it raises the minimum over the hexes it moves, so the minimum
+/// of the mesh never falls.
+/// \param is_locked one per point; locked points do not move.
+/// \param surface `closest_on_surface` must be set when any point is on the surface.
+RaiseWorstResult raise_worst(const HexMesh& mesh,
+                             const std::vector<bool>& is_locked,
+                             const SurfaceAttraction& surface,
+                             const RaiseWorstOptions& options = {});
+
+}  // namespace skelhex

@@ -1,0 +1,188 @@
+// Copyright (c) 2026 the skelhex authors
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "skelhex/stages/raise_worst.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "fixtures.h"
+#include "skelhex/core/error.h"
+#include "skelhex/core/parallel.h"
+#include "skelhex/mesh/hex_topology.h"
+#include "skelhex/quality/hex_quality.h"
+
+namespace skelhex {
+namespace {
+
+double min_sj(const HexMesh& mesh)
+{
+    const std::vector<double> sj = scaled_jacobians(mesh);
+    return *std::min_element(sj.begin(), sj.end());
+}
+
+double mean_sj(const HexMesh& mesh)
+{
+    const std::vector<double> sj = scaled_jacobians(mesh);
+    return std::accumulate(sj.begin(), sj.end(), 0.0) / static_cast<double>(sj.size());
+}
+
+std::vector<bool> boundary_points(const HexMesh& mesh)
+{
+    std::vector<bool> is_boundary(mesh.points.size(), false);
+    for (const BoundaryQuad& quad : build_topology(mesh).boundary) {
+        for (int v : quad.corners) is_boundary[v] = true;
+    }
+    return is_boundary;
+}
+
+/// A 4 x 4 x 4 grid whose interior points are jittered and whose boundary is kept.
+HexMesh interior_jittered(double amount, std::uint64_t seed)
+{
+    const HexMesh grid = test::hex_grid(4, 4, 4);
+    HexMesh mesh = test::jittered(grid, amount, seed);
+    const std::vector<bool> is_boundary = boundary_points(grid);
+    for (size_t v = 0; v < mesh.points.size(); ++v) {
+        if (is_boundary[v]) mesh.points[v] = grid.points[v];
+    }
+    return mesh;
+}
+
+/// The plane z = height as a surface: every point of the top face of a grid slides on it.
+SurfaceAttraction top_plane(const HexMesh& mesh, double height)
+{
+    SurfaceAttraction surface;
+    surface.on_surface.assign(mesh.points.size(), false);
+    for (size_t v = 0; v < mesh.points.size(); ++v)
+        surface.on_surface[v] = mesh.points[v].z() == height;
+    surface.closest_on_surface = [height](const Vec3& p) {
+        return UntangleSurfacePoint{Vec3(p.x(), p.y(), height), Vec3::UnitZ()};
+    };
+    return surface;
+}
+
+TEST(RaiseWorst, one_displaced_interior_point_goes_back_near_the_grid)
+{
+    HexMesh mesh = test::hex_grid(3, 3, 3);
+    const std::vector<bool> locked = boundary_points(mesh);
+    const int v = 1 + 4 * (1 + 4 * 1);  // the interior point (1, 1, 1)
+    ASSERT_FALSE(locked[v]);
+    mesh.points[v] += Vec3(0.35, -0.3, 0.25);
+    const double before = min_sj(mesh);
+    ASSERT_LT(before, 0.6);
+
+    const RaiseWorstResult r = raise_worst(mesh, locked, {});
+    EXPECT_GT(min_sj(r.mesh), 0.95);
+    EXPECT_DOUBLE_EQ(r.stats.min_sj_before, before);
+    EXPECT_DOUBLE_EQ(r.stats.min_sj_after, min_sj(r.mesh));
+    EXPECT_GE(r.stats.n_rounds_kept, 1);
+    for (size_t w = 0; w < mesh.points.size(); ++w) {
+        if (locked[w]) {
+            EXPECT_EQ(r.mesh.points[w], mesh.points[w]) << "point " << w;
+        }
+    }
+}
+
+TEST(RaiseWorst, never_lowers_the_minimum_and_reports_what_it_did)
+{
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+        const HexMesh mesh = interior_jittered(0.3, seed);
+        const RaiseWorstResult r = raise_worst(mesh, boundary_points(mesh), {});
+        std::printf("[ stats    ] seed %d: min SJ %.3f -> %.3f, mean %.3f -> %.3f\n",
+                    static_cast<int>(seed), min_sj(mesh), min_sj(r.mesh), mean_sj(mesh),
+                    mean_sj(r.mesh));
+        EXPECT_GE(min_sj(r.mesh), min_sj(mesh)) << "seed " << seed;
+        EXPECT_GT(min_sj(r.mesh), min_sj(mesh) + 0.02) << "seed " << seed;
+        EXPECT_DOUBLE_EQ(r.stats.min_sj_after, min_sj(r.mesh));
+        EXPECT_NEAR(r.stats.mean_sj_after, mean_sj(r.mesh), 1e-12);
+        EXPECT_NEAR(r.stats.mean_sj_before, mean_sj(mesh), 1e-12);
+        EXPECT_EQ(r.mesh.hexes, mesh.hexes);
+    }
+}
+
+TEST(RaiseWorst, no_edge_collapses)
+{
+    // A scaled Jacobian does not see an edge shrink; the energy's penalty does.
+    const HexMesh mesh = interior_jittered(0.35, 7);
+    const RaiseWorstResult r = raise_worst(mesh, boundary_points(mesh), {});
+    for (const auto& hex : mesh.hexes) {
+        for (const auto& e : hex_edges) {
+            const double before = (mesh.points[hex[e[0]]] - mesh.points[hex[e[1]]]).norm();
+            const double after = (r.mesh.points[hex[e[0]]] - r.mesh.points[hex[e[1]]]).norm();
+            EXPECT_GT(after, 0.4 * before);
+        }
+    }
+}
+
+TEST(RaiseWorst, surface_points_slide_on_the_surface_and_help)
+{
+    // The top face of a grid slid out of shape along its plane: with the top points held the
+    // interior cannot fix it; sliding on the plane can.
+    HexMesh mesh = test::hex_grid(3, 3, 2);
+    const SurfaceAttraction plane = top_plane(mesh, 2);
+    std::vector<bool> locked = boundary_points(mesh);
+    for (size_t v = 0; v < mesh.points.size(); ++v) {
+        if (!plane.on_surface[v]) continue;
+        locked[v] = false;
+        const Vec3 p = mesh.points[v];
+        if (p.x() > 0 && p.x() < 3 && p.y() > 0 && p.y() < 3) mesh.points[v] += Vec3(0.4, 0.3, 0);
+    }
+    std::vector<bool> top_held = locked;
+    for (size_t v = 0; v < mesh.points.size(); ++v)
+        top_held[v] = top_held[v] || plane.on_surface[v];
+
+    const RaiseWorstResult held = raise_worst(mesh, top_held, plane);
+    const RaiseWorstResult sliding = raise_worst(mesh, locked, plane);
+    std::printf("[ stats    ] min SJ %.3f, top held %.3f, sliding %.3f\n", min_sj(mesh),
+                min_sj(held.mesh), min_sj(sliding.mesh));
+    EXPECT_GT(min_sj(sliding.mesh), min_sj(held.mesh) + 0.05);
+    EXPECT_GE(min_sj(held.mesh), min_sj(mesh));
+    for (size_t v = 0; v < mesh.points.size(); ++v) {
+        if (plane.on_surface[v]) {
+            EXPECT_EQ(sliding.mesh.points[v].z(), 2.0) << "point " << v;
+        }
+        if (locked[v]) {
+            EXPECT_EQ(sliding.mesh.points[v], mesh.points[v]) << "point " << v;
+        }
+    }
+}
+
+TEST(RaiseWorst, zero_rounds_leave_the_mesh_alone)
+{
+    const HexMesh mesh = interior_jittered(0.3, 4);
+    RaiseWorstOptions options;
+    options.rounds = 0;
+    const RaiseWorstResult r = raise_worst(mesh, boundary_points(mesh), {}, options);
+    EXPECT_EQ(r.mesh.points, mesh.points);
+    EXPECT_EQ(r.stats.n_rounds_kept, 0);
+}
+
+TEST(RaiseWorst, result_does_not_depend_on_the_thread_count)
+{
+    const HexMesh mesh = interior_jittered(0.3, 5);
+    set_thread_count(1);
+    const RaiseWorstResult one = raise_worst(mesh, boundary_points(mesh), {});
+    set_thread_count(3);
+    const RaiseWorstResult three = raise_worst(mesh, boundary_points(mesh), {});
+    set_thread_count(0);
+    EXPECT_EQ(one.mesh.points, three.mesh.points);
+}
+
+TEST(RaiseWorst, bad_input_is_an_input_error)
+{
+    const HexMesh mesh = test::hex_grid(2, 2, 2);
+    const std::vector<bool> none(mesh.points.size(), false);
+    EXPECT_THROW(raise_worst(mesh, std::vector<bool>(3, false), {}), InputError);
+    SurfaceAttraction short_flags;
+    short_flags.on_surface.assign(2, true);
+    EXPECT_THROW(raise_worst(mesh, none, short_flags), InputError);
+    SurfaceAttraction no_function;
+    no_function.on_surface.assign(mesh.points.size(), true);
+    EXPECT_THROW(raise_worst(mesh, none, no_function), InputError);
+}
+
+}  // namespace
+}  // namespace skelhex
