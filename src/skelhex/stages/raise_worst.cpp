@@ -375,6 +375,8 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
         param.epsilon = 1e-6;
         param.max_iterations = options.max_iterations;
         param.max_linesearch = 40;
+        param.past = 10;  // stop once 10 iterations lowered the energy by less than 1e-4 of it
+        param.delta = 1e-4;
         param.linesearch = LBFGSpp::LBFGS_LINESEARCH_BACKTRACKING_WOLFE;
         double value = 0;
         try {
