@@ -3,6 +3,7 @@
 #include "skelhex/stages/raise_worst.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <numeric>
 #include <vector>
@@ -146,6 +147,28 @@ TEST(RaiseWorst, surface_points_slide_on_the_surface_and_help)
         }
         if (locked[v]) {
             EXPECT_EQ(sliding.mesh.points[v], mesh.points[v]) << "point " << v;
+        }
+    }
+}
+
+TEST(RaiseWorst, released_points_move_but_not_away_from_the_surface)
+{
+    // A top point 0.2 above the plane (released by the untangling) and slid sideways: it may
+    // move to raise the hexes around it, but not farther from the plane.
+    HexMesh mesh = test::hex_grid(3, 3, 2);
+    const SurfaceAttraction plane = top_plane(mesh, 2);
+    std::vector<bool> locked = boundary_points(mesh);
+    for (size_t v = 0; v < mesh.points.size(); ++v) locked[v] = locked[v] && !plane.on_surface[v];
+    const int released = 1 + 4 * (1 + 4 * 2);  // the top point (1, 1, 2)
+    ASSERT_TRUE(plane.on_surface[released]);
+    mesh.points[released] += Vec3(0.45, 0.35, 0.2);
+    const RaiseWorstResult r = raise_worst(mesh, locked, plane);
+    EXPECT_GT(min_sj(r.mesh), min_sj(mesh) + 0.05);
+    EXPECT_NE(r.mesh.points[released], mesh.points[released]);
+    EXPECT_LE(std::abs(r.mesh.points[released].z() - 2), 0.2 + 0.02);
+    for (size_t v = 0; v < mesh.points.size(); ++v) {
+        if (plane.on_surface[v] && static_cast<int>(v) != released) {
+            EXPECT_EQ(r.mesh.points[v].z(), 2.0) << "point " << v;
         }
     }
 }

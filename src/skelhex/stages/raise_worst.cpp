@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <numeric>
@@ -27,6 +28,11 @@ struct Mover {
     Vec3 start;
     Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 3> basis;
     int offset;
+    // A released point (off the surface): it may come closer to the tangent plane at its foot,
+    // not go farther than `off` from it.
+    bool is_released = false;
+    Vec3 foot = Vec3::Zero(), normal = Vec3::Zero();
+    double off = 0;
 };
 
 /// The energy of raise_worst as a function of the movers' coordinates, in units of the mean
@@ -135,6 +141,16 @@ public:
             add_gradient(grad, e.a, g);
             add_gradient(grad, e.b, -g);
         }
+        // A released point does not go farther from the surface than it is.
+        for (const Mover& r : movers_) {
+            if (!r.is_released) continue;
+            const double d = (points_[r.point] - r.foot).dot(r.normal);
+            const double excess = (std::abs(d) - r.off) / unit_;
+            if (!(excess > 0)) continue;
+            energy += released_weight * excess * excess;
+            add_gradient(grad, r.point,
+                         2 * released_weight * excess / unit_ * (d > 0 ? 1.0 : -1.0) * r.normal);
+        }
         if (std::isfinite(energy) && energy < lowest_energy) {
             lowest_energy = energy;
             lowest_x = x;
@@ -150,6 +166,7 @@ public:
 private:
     static constexpr double min_length_ratio = 0.5;
     static constexpr double length_weight = 10;
+    static constexpr double released_weight = 1;
 
     struct Edge {
         int a, b;
@@ -265,22 +282,27 @@ double mean(const std::vector<double>& values)
                                 static_cast<double>(values.size());
 }
 
-/// A point on the surface moves on its tangent plane; any other, in space.
+/// A point on the surface moves on its tangent plane; any other, and a released one, in space.
 struct MoverBuilder {
     const SurfaceAttraction& surface;
     double on_surface_tolerance;
 
     bool on_surface(size_t v) const { return !surface.on_surface.empty() && surface.on_surface[v]; }
 
-    /// Nothing for a surface point the untangling left off the surface (released): it stays.
+    /// A surface point the untangling left off the surface (released) moves in space, kept by
+    /// a penalty from going farther from the tangent plane at its foot than it is.
     std::optional<Mover> operator()(int v, const Vec3& at, int offset) const
     {
         Mover m{v, at, Eigen::Matrix3d::Identity(), offset};
         if (!on_surface(v)) return m;
         const UntangleSurfacePoint foot = surface.closest_on_surface(at);
-        if (!(foot.normal.squaredNorm() > 0) ||
-            !((foot.point - at).norm() <= on_surface_tolerance)) {
-            return std::nullopt;
+        if (!(foot.normal.squaredNorm() > 0)) return std::nullopt;
+        if (!((foot.point - at).norm() <= on_surface_tolerance)) {
+            m.is_released = true;
+            m.foot = foot.point;
+            m.normal = foot.normal.normalized();
+            m.off = std::abs((at - foot.point).dot(m.normal));
+            return m;
         }
         const Vec3 n = foot.normal.normalized();
         const Vec3 t =
@@ -401,7 +423,7 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
             const std::vector<Vec3>& moved = energy.place(at);
             std::vector<Vec3> points = moved;
             for (const Mover& m : movers) {
-                if (make_mover.on_surface(m.point))
+                if (make_mover.on_surface(m.point) && !m.is_released)
                     points[m.point] = surface.closest_on_surface(moved[m.point]).point;
                 c.points.push_back(points[m.point]);
             }

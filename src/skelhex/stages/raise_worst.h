@@ -40,8 +40,10 @@ struct RaiseWorstResult {
 /// Where a vertex-by-vertex max-min update is stuck, because raising one hex lowers a
 /// neighbour, moving the points together can still raise both. The points flagged
 /// `surface.on_surface` move on the tangent plane at their foot on the surface, then back onto
-/// it. A round is kept only if it raises the minimum over the hexes it moves, so the minimum
-/// of the mesh never falls.
+/// it; those the untangling left off the surface (released) move in space, kept by a penalty
+/// from going farther from that plane than they are. A round is kept only if it does not lower
+/// the minimum over the hexes it moves and raises min + mean_weight * mean, so the minimum of
+/// the mesh never falls.
 /// \param is_locked one per point; locked points do not move.
 /// \param surface `closest_on_surface` must be set when any point is on the surface.
 RaiseWorstResult raise_worst(const HexMesh& mesh,
