@@ -140,7 +140,8 @@ PipelineResult run_pipeline(const TriMesh& surface,
         return UntangleSurfacePoint{foot.point, index.triangle_normal(foot.triangle)};
     };
     const std::vector<bool> nothing_locked(start.points.size(), false);
-    r.untangled = untangle(start, nothing_locked, mean_edge_lengths(start), attraction, options.untangle);
+    r.untangled =
+        untangle(start, nothing_locked, mean_edge_lengths(start), attraction, options.untangle);
     const UntangleStats& us = r.untangled.stats;
     clock.done("untangling", cat(us.n_inverted_before, " -> ", us.n_inverted_after,
                                  " inverted, min SJ ", us.min_sj_after, ", ", us.n_released_points,
@@ -149,9 +150,10 @@ PipelineResult run_pipeline(const TriMesh& surface,
 
     r.optimized = raise_worst(r.untangled.mesh, nothing_locked, attraction, options.raise_worst);
     const RaiseWorstStats& rs = r.optimized.stats;
-    clock.done("optimisation", cat("min SJ ", rs.min_sj_before, " -> ", rs.min_sj_after, ", mean SJ ",
-                                   rs.mean_sj_before, " -> ", rs.mean_sj_after, ", ", rs.n_rounds_kept,
-                                   " rounds kept"));
+    clock.done("optimisation",
+               cat("min SJ ", rs.min_sj_before, " -> ", rs.min_sj_after, ", mean SJ ",
+                   rs.mean_sj_before, " -> ", rs.mean_sj_after, ", ", rs.n_rounds_kept,
+                   " rounds kept"));
 
     r.quality = evaluate_quality(r.optimized.mesh, surface, options.report_distance);
     clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));

@@ -614,13 +614,15 @@ private:
                         n_edges += 3;
                     }
                 } else {
-                    const Vec3 a = hex_centre_axis(p, 0), b = hex_centre_axis(p, 1), d = hex_centre_axis(p, 2);
+                    const Vec3 a = hex_centre_axis(p, 0), b = hex_centre_axis(p, 1),
+                               d = hex_centre_axis(p, 2);
                     if (!direction) {
                         q = std::min(q, frame_scaled_jacobian(a, b, d));
                         continue;
                     }
                     s = frame_scaled_jacobian(a, b, d, ga, gb, gc);
-                    g = hex_centre_sign[0][lv] * ga + hex_centre_sign[1][lv] * gb + hex_centre_sign[2][lv] * gc;
+                    g = hex_centre_sign[0][lv] * ga + hex_centre_sign[1][lv] * gb +
+                        hex_centre_sign[2][lv] * gc;
                 }
                 q = std::min(q, s);
                 scratch.values.push_back(s);
@@ -713,7 +715,8 @@ private:
                     new_sum += s;
                     scratch.new_sj[k - first_[v]] = s;
                 }
-                return raise_mean_ ? new_min >= std::min(old_min, floor_) && new_sum > old_sum + required_gain
+                return raise_mean_ ? new_min >= std::min(old_min, floor_) &&
+                                         new_sum > old_sum + required_gain
                                    : new_min >= old_min;
             };
             const bool on_plane = is_sliding_[v] && normal.squaredNorm() > 0;
