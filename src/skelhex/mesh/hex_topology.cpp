@@ -253,4 +253,33 @@ TriMesh boundary_triangles(const HexMesh& mesh, const std::vector<BoundaryQuad>&
     return result;
 }
 
+PointCorners point_corners(const std::vector<std::array<int, 8>>& hexes, size_t n_points)
+{
+    PointCorners result;
+    result.first.assign(n_points + 1, 0);
+    for (const auto& hex : hexes) {
+        for (int v : hex) ++result.first[v + 1];
+    }
+    for (size_t v = 0; v < n_points; ++v) result.first[v + 1] += result.first[v];
+    result.corner.resize(result.first[n_points]);
+    std::vector<int> fill(result.first.begin(), result.first.end() - 1);
+    for (size_t h = 0; h < hexes.size(); ++h) {
+        for (int lv = 0; lv < 8; ++lv) result.corner[fill[hexes[h][lv]]++] = static_cast<int>(8 * h + lv);
+    }
+    return result;
+}
+
+std::vector<bool> grow_by_rings(const HexMesh& mesh, std::vector<bool> points, int rings)
+{
+    for (int ring = 0; ring < rings; ++ring) {
+        std::vector<bool> grown = points;
+        for (const auto& hex : mesh.hexes) {
+            if (std::none_of(hex.begin(), hex.end(), [&](int v) { return points[v]; })) continue;
+            for (int v : hex) grown[v] = true;
+        }
+        points = std::move(grown);
+    }
+    return points;
+}
+
 }  // namespace skelhex

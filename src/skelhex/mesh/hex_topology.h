@@ -67,6 +67,19 @@ EdgeValences edge_valences(const HexMesh& mesh, const std::vector<BoundaryQuad>&
 /// Connected components of hexes through shared faces.
 int hex_components(const HexTopology& topology);
 
+/// The hex corners at every point, in hex order: those of point v are corner[first[v]] to
+/// corner[first[v + 1] - 1], each as 8 h + lv (hex h, local vertex lv).
+struct PointCorners {
+    std::vector<int> first;
+    std::vector<int> corner;
+};
+
+PointCorners point_corners(const std::vector<std::array<int, 8>>& hexes, size_t n_points);
+
+/// `points` (a flag per point) grown by `rings` rings of hexes: each ring adds the points of
+/// every hex that has a point already in.
+std::vector<bool> grow_by_rings(const HexMesh& mesh, std::vector<bool> points, int rings);
+
 /// The boundary as triangles: every quad split into 4 around its centre, as hexcheck does.
 TriMesh boundary_triangles(const HexMesh& mesh, const std::vector<BoundaryQuad>& boundary);
 

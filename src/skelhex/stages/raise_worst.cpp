@@ -15,6 +15,7 @@
 
 #include "skelhex/core/error.h"
 #include "skelhex/core/parallel.h"
+#include "skelhex/mesh/hex_topology.h"
 #include "skelhex/quality/hex_quality.h"
 #include <LBFGS.h>
 
@@ -235,41 +236,6 @@ private:
     std::vector<Edge> edges_;                     ///< of the hexes measured, once each
 };
 
-/// Per point, the hexes that contain it.
-std::vector<std::vector<int>> point_hexes(const HexMesh& mesh)
-{
-    std::vector<std::vector<int>> result(mesh.points.size());
-    for (size_t h = 0; h < mesh.hexes.size(); ++h) {
-        for (int v : mesh.hexes[h]) result[v].push_back(static_cast<int>(h));
-    }
-    return result;
-}
-
-/// The points of `seeds` (hexes) grown by `rings` rings of hexes.
-std::vector<char> around(const HexMesh& mesh,
-                         const std::vector<std::vector<int>>& hexes_of,
-                         const std::vector<int>& seeds,
-                         int rings)
-{
-    std::vector<char> inside(mesh.points.size(), 0);
-    std::vector<int> frontier;
-    auto add = [&](int h) {
-        for (int v : mesh.hexes[h]) {
-            if (!inside[v]) frontier.push_back(v);
-            inside[v] = 1;
-        }
-    };
-    for (int h : seeds) add(h);
-    for (int ring = 0; ring < rings; ++ring) {
-        std::vector<int> previous;
-        previous.swap(frontier);
-        for (int v : previous) {
-            for (int h : hexes_of[v]) add(h);
-        }
-    }
-    return inside;
-}
-
 double minimum(const std::vector<double>& values)
 {
     return values.empty() ? 0 : *std::min_element(values.begin(), values.end());
@@ -354,7 +320,7 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
     result.stats.min_sj_before = result.stats.min_sj_after = minimum(sj);
     result.stats.mean_sj_before = result.stats.mean_sj_after = mean(sj);
     if (sj.empty()) return result;
-    const std::vector<std::vector<int>> hexes_of = point_hexes(mesh);
+    const PointCorners corners_at = point_corners(mesh.hexes, n_points);
     const size_t n_hexes = sj.size();
     const size_t n_worst = std::clamp<size_t>(
         static_cast<size_t>(std::ceil(options.fraction * static_cast<double>(n_hexes))), 1,
@@ -366,7 +332,11 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
         std::partial_sort(worst.begin(), worst.begin() + n_worst, worst.end(),
                           [&](int a, int b) { return sj[a] < sj[b] || (sj[a] == sj[b] && a < b); });
         worst.resize(n_worst);
-        const std::vector<char> region = around(result.mesh, hexes_of, worst, options.rings);
+        std::vector<bool> seeds(n_points, false);
+        for (int h : worst) {
+            for (int v : mesh.hexes[h]) seeds[v] = true;
+        }
+        const std::vector<bool> region = grow_by_rings(mesh, std::move(seeds), options.rings);
         std::vector<Mover> movers;
         int n_variables = 0;
         for (size_t v = 0; v < n_points; ++v) {
@@ -380,7 +350,8 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
         std::vector<int> touched;  // the hexes that a mover is a corner of
         std::vector<char> is_touched(n_hexes, 0);
         for (const Mover& m : movers) {
-            for (int h : hexes_of[m.point]) {
+            for (int c = corners_at.first[m.point]; c < corners_at.first[m.point + 1]; ++c) {
+                const int h = corners_at.corner[c] / 8;
                 if (!is_touched[h]) touched.push_back(h);
                 is_touched[h] = 1;
             }

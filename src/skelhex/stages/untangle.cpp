@@ -129,28 +129,6 @@ template <bool with_gradient>
     return energy;
 }
 
-/// The hex corners at every point, in hex order: those of point v are corner[first[v]] to
-/// corner[first[v + 1] - 1], each as 8 h + lv (hex h, local vertex lv).
-struct PointCorners {
-    std::vector<int> first;
-    std::vector<int> corner;
-};
-
-PointCorners point_corners(const std::vector<std::array<int, 8>>& hexes, size_t n_points)
-{
-    PointCorners result;
-    result.first.assign(n_points + 1, 0);
-    for (const auto& hex : hexes) {
-        for (int v : hex) ++result.first[v + 1];
-    }
-    for (size_t v = 0; v < n_points; ++v) result.first[v + 1] += result.first[v];
-    result.corner.resize(result.first[n_points]);
-    std::vector<int> fill(result.first.begin(), result.first.end() - 1);
-    for (size_t h = 0; h < hexes.size(); ++h) {
-        for (int lv = 0; lv < 8; ++lv) result.corner[fill[hexes[h][lv]]++] = static_cast<int>(8 * h + lv);
-    }
-    return result;
-}
 
 /// The optimisation problem in scaled coordinates u = (x - origin) / scale.
 class Problem {
@@ -1084,19 +1062,6 @@ void add_work(UntangleStats& total, const UntangleStats& run)
     total.n_polish_moves += run.n_polish_moves;
 }
 
-/// `points` grown by `rings` rings of hexes.
-std::vector<bool> grow(const HexMesh& mesh, std::vector<bool> points, int rings)
-{
-    for (int ring = 0; ring < rings; ++ring) {
-        std::vector<bool> grown = points;
-        for (const auto& hex : mesh.hexes) {
-            if (std::none_of(hex.begin(), hex.end(), [&](int v) { return points[v]; })) continue;
-            for (int v : hex) grown[v] = true;
-        }
-        points = std::move(grown);
-    }
-    return points;
-}
 
 /// The points of the hexes of scaled Jacobian <= threshold and of the hexes within `rings`
 /// rings of them.
@@ -1108,7 +1073,7 @@ std::vector<bool> near_poor(const HexMesh& mesh, int rings, double threshold)
         if (sj[h] > threshold) continue;
         for (int v : mesh.hexes[h]) near[v] = true;
     }
-    return grow(mesh, std::move(near), rings);
+    return grow_by_rings(mesh, std::move(near), rings);
 }
 
 /// `options` with the stall stop off, for a run that no release round follows.
@@ -1231,7 +1196,7 @@ UntangleResult untangle(const HexMesh& mesh,
             held[v] = surface.on_surface[v] && !is_locked[v];
             if (held[v]) projected.points[v] = surface.closest_on_surface(projected.points[v]).point;
         }
-        UntangleResult held_run = run(projected, held, grow(best.mesh, released, active_rings), options);
+        UntangleResult held_run = run(projected, held, grow_by_rings(best.mesh, released, active_rings), options);
         const bool fair = held_run.stats.min_sj_after >= options.release_below_sj;
         if (not_worse(held_run.stats, best.stats) ||
             (fair && held_run.stats.n_inverted_after <= best.stats.n_inverted_after)) {
