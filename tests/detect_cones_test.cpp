@@ -174,5 +174,28 @@ TEST(DetectCones, inner_branches_get_no_cones)
     }
 }
 
+TEST(DetectCones, a_limb_that_widens_again_keeps_its_fine_sections)
+{
+    // A neck (area ratio about 8 at one step) that ends in a head of twice its radius, and the
+    // same neck ending as it is.
+    auto neck_then_head = [](int k) { return k < 5 ? 1.0 : k < 10 ? 0.35 : 0.7; };
+    Skeleton s{{Vec3::Zero()}, {1.6}, {}};
+    const int head = test::add_graded_arm(s, 0, Vec3(1, 0, 0), 14, neck_then_head);
+    const int plain = test::add_graded_arm(s, 0, Vec3(-1, 0.2, 0), 14, step_down);
+    test::add_graded_arm(s, 0, Vec3(0, -1, 0.3), 10, constant);
+    const TubularStructure t = build_tubular_structure(s);
+    const auto by_arc = cones_by_arc(detect_cones(t, s));
+    EXPECT_EQ(by_arc.count(arc_of_leaf(t, head)), 0u);
+    ASSERT_EQ(by_arc.count(arc_of_leaf(t, plain)), 1u);
+
+    // Both arms taper alike: with regrowth allowed the head's arm has its cone too.
+    ConeDetectionOptions any_regrowth;
+    any_regrowth.max_regrowth = INFINITY;
+    const auto lenient = cones_by_arc(detect_cones(t, s, any_regrowth));
+    ASSERT_EQ(lenient.count(arc_of_leaf(t, head)), 1u);
+    EXPECT_EQ(lenient.at(arc_of_leaf(t, head)).front().slab,
+              by_arc.at(arc_of_leaf(t, plain)).front().slab);
+}
+
 }  // namespace
 }  // namespace skelhex

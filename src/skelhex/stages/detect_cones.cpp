@@ -76,7 +76,13 @@ std::vector<Cone> detect_cones(const TubularStructure& structure,
             const double before = area[s - 1], after = area[s + 2];
             if (before <= 0 || after <= 0) continue;
             const double ratio = std::max(before, after) / std::min(before, after);
-            if (ratio > options.min_ratio) candidates.push_back({static_cast<int>(a), s, ratio, after > before});
+            if (!(ratio > options.min_ratio)) continue;
+            // The sections on the thin side of the cone, out to the end of the arc.
+            const auto thin_begin = after > before ? area.begin() : area.begin() + s + 2;
+            const auto thin_end = after > before ? area.begin() + s : area.end();
+            const double widest = *std::max_element(thin_begin, thin_end);
+            if (widest > options.max_regrowth * std::min(before, after)) continue;
+            candidates.push_back({static_cast<int>(a), s, ratio, after > before});
         }
         // Ratios equal to rounding (an even taper) rank by slab, so that gridding the
         // structure does not change the choice.

@@ -30,6 +30,11 @@ struct ConeDetectionOptions {
     /// Slabs between two cones of a branch at least: closer ones would measure the same taper
     /// (their node windows s - 1 .. s + 2 overlap) and scale it twice.
     int min_separation = 3;
+    /// No cone where the limb widens again beyond it to more than this times its thin section
+    /// (a head on a neck): coarse sections would bridge the shape the limb ends in. On the
+    /// shared models the candidates have 1.0 to 2.3, and DINOPET's neck 3.0: its coarse head
+    /// came out 3.7 % of the bbox diagonal off the surface.
+    double max_regrowth = 2.5;
 };
 
 /// Area of the tube section at every arc node: per arc, nodes 0 .. m (m + 1 nodes); the sum of
@@ -41,7 +46,8 @@ std::vector<std::vector<double>> section_areas(const TubularStructure& structure
 /// with a leaf end) is a candidate when the far section faces of slabs s - 1 and s + 1 (the
 /// sections at nodes s - 1 and s + 2) differ in area by more than min_ratio; per branch the
 /// candidates of largest ratio are kept greedily, at most max_cones_per_branch and at least
-/// min_separation slabs apart, ordered by arc then slab.
+/// min_separation slabs apart, ordered by arc then slab. A slab is no candidate when a section
+/// on its thin side is more than max_regrowth times the thinner of the two.
 std::vector<Cone> detect_cones(const TubularStructure& structure,
                                const Skeleton& skeleton,
                                const ConeDetectionOptions& options = {});
