@@ -135,8 +135,10 @@ TEST(RaiseWorst, surface_points_slide_on_the_surface_and_help)
     for (size_t v = 0; v < mesh.points.size(); ++v)
         top_held[v] = top_held[v] || plane.on_surface[v];
 
-    const RaiseWorstResult held = raise_worst(mesh, top_held, plane);
-    const RaiseWorstResult sliding = raise_worst(mesh, locked, plane);
+    RaiseWorstOptions on_plane;
+    on_plane.surface_band = 0;
+    const RaiseWorstResult held = raise_worst(mesh, top_held, plane, on_plane);
+    const RaiseWorstResult sliding = raise_worst(mesh, locked, plane, on_plane);
     std::printf("[ stats    ] min SJ %.3f, top held %.3f, sliding %.3f\n", min_sj(mesh),
                 min_sj(held.mesh), min_sj(sliding.mesh));
     EXPECT_GT(min_sj(sliding.mesh), min_sj(held.mesh) + 0.05);
@@ -151,6 +153,48 @@ TEST(RaiseWorst, surface_points_slide_on_the_surface_and_help)
     }
 }
 
+TEST(RaiseWorst, surface_points_of_the_worst_hexes_may_leave_the_surface_a_little)
+{
+    // The top face of a grid on a small sphere: the hexes under it are bent. Its points moving
+    // in space, kept near a band around the sphere by a penalty, raise the minimum more than
+    // its points kept on the sphere do.
+    HexMesh mesh = test::hex_grid(2, 2, 2);
+    const Vec3 centre(1, 1, -0.4);
+    const double radius = 2.4;
+    SurfaceAttraction sphere;
+    sphere.on_surface.assign(mesh.points.size(), false);
+    sphere.closest_on_surface = [centre, radius](const Vec3& p) {
+        const Vec3 n = (p - centre).normalized();
+        return UntangleSurfacePoint{centre + radius * n, n};
+    };
+    std::vector<bool> locked = boundary_points(mesh);
+    for (size_t v = 0; v < mesh.points.size(); ++v) {
+        if (mesh.points[v].z() != 2) continue;
+        sphere.on_surface[v] = true;
+        locked[v] = false;
+        mesh.points[v] = sphere.closest_on_surface(mesh.points[v]).point;
+    }
+    RaiseWorstOptions on_sphere;
+    on_sphere.surface_band = 0;
+    const RaiseWorstResult kept = raise_worst(mesh, locked, sphere, on_sphere);
+    const RaiseWorstResult banded = raise_worst(mesh, locked, sphere);
+    std::printf("[ stats    ] min SJ %.3f, on the sphere %.3f, in the band %.3f\n", min_sj(mesh),
+                min_sj(kept.mesh), min_sj(banded.mesh));
+    EXPECT_GT(min_sj(banded.mesh), min_sj(kept.mesh) + 0.01);
+    const std::vector<double> h = mean_edge_lengths(mesh);
+    double farthest = 0;
+    for (size_t v = 0; v < mesh.points.size(); ++v) {
+        if (!sphere.on_surface[v]) continue;
+        EXPECT_NEAR((kept.mesh.points[v] - centre).norm(), radius, 1e-12) << "point " << v;
+        // Near the band around the tangent plane at its start: a penalty, not a bound.
+        const Vec3 n = (mesh.points[v] - centre).normalized();
+        const double off = std::abs((banded.mesh.points[v] - mesh.points[v]).dot(n)) / h[v];
+        farthest = std::max(farthest, off);
+        EXPECT_LE(off, 3 * 0.1) << "point " << v;
+    }
+    EXPECT_GT(farthest, 0.01);
+}
+
 TEST(RaiseWorst, released_points_move_but_not_away_from_the_surface)
 {
     // A top point 0.2 above the plane (released by the untangling) and slid sideways: it may
@@ -162,7 +206,9 @@ TEST(RaiseWorst, released_points_move_but_not_away_from_the_surface)
     const int released = 1 + 4 * (1 + 4 * 2);  // the top point (1, 1, 2)
     ASSERT_TRUE(plane.on_surface[released]);
     mesh.points[released] += Vec3(0.45, 0.35, 0.2);
-    const RaiseWorstResult r = raise_worst(mesh, locked, plane);
+    RaiseWorstOptions on_plane;
+    on_plane.surface_band = 0;
+    const RaiseWorstResult r = raise_worst(mesh, locked, plane, on_plane);
     EXPECT_GT(min_sj(r.mesh), min_sj(mesh) + 0.05);
     EXPECT_NE(r.mesh.points[released], mesh.points[released]);
     EXPECT_LE(std::abs(r.mesh.points[released].z() - 2), 0.2 + 0.02);

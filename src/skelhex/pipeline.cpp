@@ -7,30 +7,13 @@
 
 #include "skelhex/core/memory.h"
 #include "skelhex/core/timer.h"
+#include "skelhex/mesh/hex_topology.h"
 #include "skelhex/mesh/surface_index.h"
 #include "skelhex/stages/refine_structure.h"
 #include "skelhex/stages/smooth_interior.h"
 
 namespace skelhex {
 namespace {
-
-// Target edge length of every point: the mean length of the hex edges at it.
-std::vector<double> mean_edge_lengths(const HexMesh& mesh)
-{
-    std::vector<double> sum(mesh.points.size(), 0);
-    std::vector<int> count(mesh.points.size(), 0);
-    for (const auto& hex : mesh.hexes) {
-        for (const auto& [a, b] : hex_edges) {
-            const double length = (mesh.points[hex[a]] - mesh.points[hex[b]]).norm();
-            for (int v : {hex[a], hex[b]}) {
-                sum[v] += length;
-                ++count[v];
-            }
-        }
-    }
-    for (size_t v = 0; v < sum.size(); ++v) sum[v] = count[v] > 0 ? sum[v] / count[v] : 1;
-    return sum;
-}
 
 class StageClock {
 public:

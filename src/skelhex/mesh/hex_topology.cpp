@@ -282,4 +282,21 @@ std::vector<bool> grow_by_rings(const HexMesh& mesh, std::vector<bool> points, i
     return points;
 }
 
+std::vector<double> mean_edge_lengths(const HexMesh& mesh)
+{
+    std::vector<double> sum(mesh.points.size(), 0);
+    std::vector<int> count(mesh.points.size(), 0);
+    for (const auto& hex : mesh.hexes) {
+        for (const auto& [a, b] : hex_edges) {
+            const double length = (mesh.points[hex[a]] - mesh.points[hex[b]]).norm();
+            for (int v : {hex[a], hex[b]}) {
+                sum[v] += length;
+                ++count[v];
+            }
+        }
+    }
+    for (size_t v = 0; v < sum.size(); ++v) sum[v] = count[v] > 0 ? sum[v] / count[v] : 1;
+    return sum;
+}
+
 }  // namespace skelhex

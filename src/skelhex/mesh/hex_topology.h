@@ -80,6 +80,9 @@ PointCorners point_corners(const std::vector<std::array<int, 8>>& hexes, size_t 
 /// every hex that has a point already in.
 std::vector<bool> grow_by_rings(const HexMesh& mesh, std::vector<bool> points, int rings);
 
+/// Per point, the mean length of the hex edges at it (1 for a point of no hex).
+std::vector<double> mean_edge_lengths(const HexMesh& mesh);
+
 /// The boundary as triangles: every quad split into 4 around its centre, as hexcheck does.
 TriMesh boundary_triangles(const HexMesh& mesh, const std::vector<BoundaryQuad>& boundary);
 

@@ -29,9 +29,9 @@ struct Mover {
     Vec3 start;
     Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 3> basis;
     int offset;
-    // A released point (off the surface): it may come closer to the tangent plane at its foot,
-    // not go farther than `off` from it.
-    bool is_released = false;
+    // A surface point that moves in space: a penalty keeps it from going farther than `off`
+    // from the tangent plane at its foot.
+    bool in_band = false;
     Vec3 foot = Vec3::Zero(), normal = Vec3::Zero();
     double off = 0;
 };
@@ -142,15 +142,15 @@ public:
             add_gradient(grad, e.a, g);
             add_gradient(grad, e.b, -g);
         }
-        // A released point does not go farther from the surface than it is.
+        // A surface point moving in space is kept in its band around the surface.
         for (const Mover& r : movers_) {
-            if (!r.is_released) continue;
+            if (!r.in_band) continue;
             const double d = (points_[r.point] - r.foot).dot(r.normal);
             const double excess = (std::abs(d) - r.off) / unit_;
             if (!(excess > 0)) continue;
-            energy += released_weight * excess * excess;
+            energy += band_weight * excess * excess;
             add_gradient(grad, r.point,
-                         2 * released_weight * excess / unit_ * (d > 0 ? 1.0 : -1.0) * r.normal);
+                         2 * band_weight * excess / unit_ * (d > 0 ? 1.0 : -1.0) * r.normal);
         }
         if (std::isfinite(energy) && energy < lowest_energy) {
             lowest_energy = energy;
@@ -167,7 +167,7 @@ public:
 private:
     static constexpr double min_length_ratio = 0.5;
     static constexpr double length_weight = 10;
-    static constexpr double released_weight = 1;
+    static constexpr double band_weight = 1;
 
     struct Edge {
         int a, b;
@@ -248,29 +248,31 @@ double mean(const std::vector<double>& values)
                                 static_cast<double>(values.size());
 }
 
-/// A point on the surface moves on its tangent plane; any other, and a released one, in space.
+/// A point on the surface moves on its tangent plane, or in space within a band around the
+/// surface; any other point moves in space.
 struct MoverBuilder {
     const SurfaceAttraction& surface;
     double on_surface_tolerance;
 
     bool on_surface(size_t v) const { return !surface.on_surface.empty() && surface.on_surface[v]; }
 
-    /// A surface point the untangling left off the surface (released) moves in space, kept by
-    /// a penalty from going farther from the tangent plane at its foot than it is.
-    std::optional<Mover> operator()(int v, const Vec3& at, int offset) const
+    /// A surface point with a band (> 0), or that the untangling left off the surface
+    /// (released), moves in space, kept by a penalty within the band or its distance to the
+    /// tangent plane at its foot, whichever is wider.
+    std::optional<Mover> operator()(int v, const Vec3& at, int offset, double band) const
     {
         Mover m{v, at, Eigen::Matrix3d::Identity(), offset};
         if (!on_surface(v)) return m;
         const UntangleSurfacePoint foot = surface.closest_on_surface(at);
         if (!(foot.normal.squaredNorm() > 0)) return std::nullopt;
-        if (!((foot.point - at).norm() <= on_surface_tolerance)) {
-            m.is_released = true;
+        const Vec3 n = foot.normal.normalized();
+        if (band > 0 || !((foot.point - at).norm() <= on_surface_tolerance)) {
+            m.in_band = true;
             m.foot = foot.point;
-            m.normal = foot.normal.normalized();
-            m.off = std::abs((at - foot.point).dot(m.normal));
+            m.normal = n;
+            m.off = std::max(band, std::abs((at - foot.point).dot(n)));
             return m;
         }
-        const Vec3 n = foot.normal.normalized();
         const Vec3 t =
             (std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(n).normalized();
         m.start = foot.point;
@@ -321,6 +323,8 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
     result.stats.mean_sj_before = result.stats.mean_sj_after = mean(sj);
     if (sj.empty()) return result;
     const PointCorners corners_at = point_corners(mesh.hexes, n_points);
+    std::vector<double> band_width = mean_edge_lengths(mesh);
+    for (double& w : band_width) w *= options.surface_band;
     const size_t n_hexes = sj.size();
     const size_t n_worst = std::clamp<size_t>(
         static_cast<size_t>(std::ceil(options.fraction * static_cast<double>(n_hexes))), 1,
@@ -336,12 +340,15 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
         for (int h : worst) {
             for (int v : mesh.hexes[h]) seeds[v] = true;
         }
+        const std::vector<bool> banded =
+            options.surface_band > 0 ? grow_by_rings(mesh, seeds, 1) : std::vector<bool>();
         const std::vector<bool> region = grow_by_rings(mesh, std::move(seeds), options.rings);
         std::vector<Mover> movers;
         int n_variables = 0;
         for (size_t v = 0; v < n_points; ++v) {
             if (!region[v] || is_locked[v]) continue;
-            if (auto m = make_mover(static_cast<int>(v), result.mesh.points[v], n_variables)) {
+            const double band = banded.empty() || !banded[v] ? 0 : band_width[v];
+            if (auto m = make_mover(static_cast<int>(v), result.mesh.points[v], n_variables, band)) {
                 n_variables += static_cast<int>(m->basis.cols());
                 movers.push_back(std::move(*m));
             }
@@ -381,8 +388,10 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
         }
 
         // Two candidates: the lowest energy seen and the highest minimum seen. Each goes back
-        // onto the surface and is measured exactly; the better by min + mean_weight * mean
-        // over the touched hexes wins, if it lowers none of them below their old minimum.
+        // onto the surface (its points not in a band) and is measured exactly; the better by
+        // min + mean_weight * mean over the touched hexes wins, if it lowers none of them below
+        // their old minimum. Points in a band stay where they are: pulling one that overshot its
+        // band back, even by a few percent of it, can undo the whole gain of the worst hexes.
         struct Candidate {
             std::vector<Vec3> points;  ///< per mover
             std::vector<double> sj;    ///< per touched hex
@@ -394,7 +403,7 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
             const std::vector<Vec3>& moved = energy.place(at);
             std::vector<Vec3> points = moved;
             for (const Mover& m : movers) {
-                if (make_mover.on_surface(m.point) && !m.is_released)
+                if (make_mover.on_surface(m.point) && !m.in_band)
                     points[m.point] = surface.closest_on_surface(moved[m.point]).point;
                 c.points.push_back(points[m.point]);
             }

@@ -17,6 +17,10 @@ struct RaiseWorstOptions {
     double sharpness = 50;     ///< β of the soft minima, per unit of scaled Jacobian
     double mean_weight = 3;    ///< weight of the mean of the hexes' soft minima against the
                                ///< soft minimum over all of them
+    double surface_band = 0.1;  ///< how far the surface points of the worst hexes and of the
+                                ///< ring around them may leave the surface (a penalty keeps
+                                ///< them near it), as a fraction of their mean edge length
+                                ///< (0: they stay on it)
 };
 
 struct RaiseWorstStats {
@@ -40,8 +44,9 @@ struct RaiseWorstResult {
 /// Where a vertex-by-vertex max-min update is stuck, because raising one hex lowers a
 /// neighbour, moving the points together can still raise both. The points flagged
 /// `surface.on_surface` move on the tangent plane at their foot on the surface, then back onto
-/// it; those the untangling left off the surface (released) move in space, kept by a penalty
-/// from going farther from that plane than they are. A round is kept only if it does not lower
+/// it; those of the worst hexes and of the ring around them move in space instead, kept by a
+/// penalty within `surface_band` of that plane, and so do those the untangling left off the
+/// surface (released), within their distance to it. A round is kept only if it does not lower
 /// the minimum over the hexes it moves and raises min + mean_weight * mean, so the minimum of
 /// the mesh never falls.
 /// \param is_locked one per point; locked points do not move.
