@@ -92,7 +92,9 @@ SurfaceIndex::SurfaceIndex(const TriMesh& mesh) : impl_(std::make_unique<Impl>()
     }
     if (impl_->triangles.empty()) throw InputError("surface has no non-degenerate triangle");
     impl_->diagonal = (hi - lo).norm();
-    impl_->tree.rebuild(impl_->triangles.begin(), impl_->triangles.end());
+    // CGAL builds the tree on the first query that needs it (once, under a lock): an index
+    // asked only for closest points never does.
+    impl_->tree.insert(impl_->triangles.begin(), impl_->triangles.end());
     impl_->bvh = TriangleBvh(std::move(bvh_triangles));
 }
 

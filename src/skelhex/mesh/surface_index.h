@@ -16,7 +16,8 @@ struct SurfacePoint {
 };
 
 /// Spatial queries on a closed triangle surface: closest points on our own TriangleBvh, which is
-/// faster at them, and inside tests and ray hits on CGAL's AABB tree. The only place that
+/// faster at them, and inside tests and ray hits on CGAL's AABB tree (built on the first such
+/// query, so an index used only for closest points never builds it). The only place that
 /// includes CGAL's AABB tree; both are hidden behind a pimpl. Thread-safe for concurrent queries.
 class SurfaceIndex {
 public:
