@@ -113,5 +113,41 @@ TEST(ProjectToSurface, far_samples_pull_the_boundary_up_a_spike)
     EXPECT_LT(gap_pulled, 0.95 * gap_plain) << gap_plain << " " << gap_pulled;
 }
 
+TEST(ProjectToSurface, quads_folded_by_the_rays_are_relaxed_flat)
+{
+    // One boundary point of a 4x4x4 grid pushed across its neighbour: its ray lands beyond
+    // that neighbour's and folds the quads around it over the sphere. Relaxing the points
+    // around folded quads unfolds them; the points stay on the sphere.
+    const TriMesh sphere = test::octahedron_sphere(4);
+    const SurfaceIndex index(sphere);
+    HexMesh grid = test::hex_grid(4, 4, 4);
+    for (Vec3& p : grid.points) p = (p - Vec3(2, 2, 2)) * 0.1 + Vec3(0.001, 0.0013, 0);
+    const int pushed = index_of(grid, Vec3(0.001, 0.0013, 0) + Vec3(0, 0, 0.2));
+    ASSERT_GE(pushed, 0);
+    grid.points[pushed] += Vec3(0.12, 0.07, 0);
+    const std::vector<Vec3> origin(grid.points.size(), Vec3::Zero());
+
+    ProjectionOptions no_unfolding = rays_only();
+    no_unfolding.unfold_iterations = 0;
+    const ProjectedMesh folded = project_to_surface(grid, origin, sphere, index, no_unfolding);
+    EXPECT_GT(folded.stats.n_folded_quads, 0);
+    EXPECT_EQ(folded.stats.n_folded_quads_left, folded.stats.n_folded_quads);
+
+    const ProjectedMesh unfolded = project_to_surface(grid, origin, sphere, index, rays_only());
+    EXPECT_EQ(unfolded.stats.n_folded_quads, folded.stats.n_folded_quads);
+    EXPECT_EQ(unfolded.stats.n_folded_quads_left, 0);
+    for (size_t v = 0; v < grid.points.size(); ++v) {
+        if (!unfolded.is_boundary[v]) continue;
+        const Vec3& p = unfolded.mesh.points[v];
+        EXPECT_NEAR((p - index.closest_point(p).point).norm(), 0, 1e-12) << v;
+    }
+    // Only the points around the fold moved.
+    int n_moved = 0;
+    for (size_t v = 0; v < grid.points.size(); ++v)
+        n_moved += unfolded.mesh.points[v] != folded.mesh.points[v];
+    EXPECT_GT(n_moved, 0);
+    EXPECT_LT(n_moved, unfolded.stats.n_boundary_points / 4);
+}
+
 }  // namespace
 }  // namespace skelhex

@@ -97,8 +97,10 @@ PipelineResult run_pipeline(const TriMesh& surface,
 
     r.projected = project_to_surface(r.gridded.mesh, r.gridded.point_origin, surface, index,
                                      options.projection);
-    clock.done("projection", cat(r.projected.stats.n_boundary_points, " boundary points, ",
-                                 r.projected.stats.n_closest_fallbacks, " by closest point"));
+    const ProjectionStats& pj = r.projected.stats;
+    clock.done("projection", cat(pj.n_boundary_points, " boundary points, ",
+                                 pj.n_closest_fallbacks, " by closest point, ", pj.n_folded_quads,
+                                 " folded quads -> ", pj.n_folded_quads_left));
 
     r.smoothed = smooth_interior(r.projected.mesh, r.projected.is_boundary);
     clock.done("interior smoothing", cat(r.smoothed.points.size(), " points"));

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 
 #include "skelhex/core/parallel.h"
@@ -114,14 +115,15 @@ public:
         return static_cast<int>(std::count(replaced.begin(), replaced.end(), 1));
     }
 
-    // Every point moves toward the mean of its boundary neighbours, tangentially, then back
-    // onto the surface.
-    void relax(std::vector<Vec3>& x) const
+    // Every point (or those flagged in `only`) moves toward the mean of its boundary
+    // neighbours, tangentially, then back onto the surface.
+    void relax(std::vector<Vec3>& x, const std::vector<char>& only = {}) const
     {
         std::vector<Vec3> moved = x;
         for_each_point([&](std::size_t i) {
             const int v = points_[i];
-            Vec3 mean = Vec3::Zero();
+            if (!only.empty() && !only[v]) return;
+Vec3 mean = Vec3::Zero();
             for (int w : neighbours_[v]) mean += x[w];
             mean /= static_cast<double>(neighbours_[v].size());
             const SurfacePoint foot = index_.closest_point(x[v]);
@@ -131,6 +133,33 @@ public:
             moved[v] = index_.closest_point(x[v] + move).point;
         });
         x = std::move(moved);
+    }
+
+    // The points of the boundary quads folded by more than the angle whose cosine is given
+    // (the two triangles of either diagonal split that far apart), and of their neighbours;
+    // the count of those quads.
+    int around_folds(const std::vector<Vec3>& x, double cos_angle, std::vector<char>& near) const
+    {
+        auto cos_between = [](const Vec3& u, const Vec3& v) { return u.dot(v) / (u.norm() * v.norm()); };
+        std::vector<char> folded(x.size(), 0);
+        int n_folded = 0;
+        for (std::size_t t = 0; t + 1 < triangles_.size(); t += 2) {
+            const int a = triangles_[t][0], b = triangles_[t][1], c = triangles_[t][2];
+            const int d = triangles_[t + 1][2];
+            const double split_ac = cos_between((x[b] - x[a]).cross(x[c] - x[a]),
+                                                (x[c] - x[a]).cross(x[d] - x[a]));
+            const double split_bd = cos_between((x[b] - x[a]).cross(x[d] - x[a]),
+                                                (x[d] - x[c]).cross(x[b] - x[c]));
+            if (std::min(split_ac, split_bd) > cos_angle) continue;
+            ++n_folded;
+            folded[a] = folded[b] = folded[c] = folded[d] = 1;
+        }
+        near = folded;
+        for (int v : points_) {
+            if (!folded[v]) continue;
+            for (int w : neighbours_[v]) near[w] = 1;
+        }
+        return n_folded;
     }
 
     // Surface-to-boundary matching: every surface sample is given to its closest point on the
@@ -235,6 +264,17 @@ ProjectedMesh project_to_surface(const HexMesh& mesh,
     for (int i = 0; i < options.match_iterations; ++i) {
         projector.match(x);
         projector.relax(x);
+    }
+    // The matching can crumple quads over small features (fingers); more relaxation around
+    // them, only, smooths them out without undoing the fit elsewhere.
+    const double cos_fold = std::cos(options.fold_angle * M_PI / 180);
+    std::vector<char> near_folds;
+    result.stats.n_folded_quads = projector.around_folds(x, cos_fold, near_folds);
+    result.stats.n_folded_quads_left = result.stats.n_folded_quads;
+    for (int i = 0; i < options.unfold_iterations && result.stats.n_folded_quads > 0; ++i) {
+        projector.relax(x, near_folds);
+        result.stats.n_folded_quads_left = projector.around_folds(x, cos_fold, near_folds);
+        if (result.stats.n_folded_quads_left == 0) break;
     }
     return result;
 }

@@ -17,6 +17,7 @@ class SurfaceIndex;
 /// its neighbours' rays), then tangential relaxation on the surface, and bidirectional matching:
 /// every surface triangle pulls the corners of its closest boundary quad, the harder the farther
 /// it is, so that quads cover thin tips and follow concavities instead of bridging them.
+/// Last, the quads the matching folded over small features get more relaxation around them.
 /// Interior points do not move.
 struct ProjectionOptions {
     double ray_outlier_factor = 2;  ///< reject a hit farther than this times its neighbours' median
@@ -26,12 +27,18 @@ struct ProjectionOptions {
     double match_step = 0.5;    ///< fraction of the move toward the matched surface centroid
     double far_pull = 1;        ///< a sample weighs its area times 1 + far_pull d / mean(d), d its
                                 ///< distance to the boundary: uncovered tips and lobes pull harder
+    double fold_angle = 90;     ///< a boundary quad is folded when the two triangles of one of
+                                ///< its diagonal splits are more than this apart (degrees)
+    int unfold_iterations = 15; ///< after the matching, rounds of relaxation of the points of the
+                                ///< folded quads and their neighbours, while any is folded
 };
 
 struct ProjectionStats {
     int n_boundary_points = 0;
     int n_ray_hits = 0;          ///< boundary points placed by their ray
     int n_closest_fallbacks = 0; ///< boundary points placed by closest point instead
+    int n_folded_quads = 0;      ///< boundary quads folded after the matching
+    int n_folded_quads_left = 0; ///< after the relaxation around them
 };
 
 struct ProjectedMesh {
