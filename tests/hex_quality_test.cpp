@@ -150,11 +150,17 @@ TEST(QualityReport, two_cubes_sharing_an_edge_have_nonmanifold_boundary)
 
 // --- agreement with ../shared/tools/hexcheck -------------------------------------------------
 
+// A shell word in single quotes (appended, not "'" + s: GCC 12 warns falsely on that).
+std::string quoted(const std::filesystem::path& path)
+{
+    return std::string("'").append(path.string()).append("'");
+}
+
 nlohmann::json run_hexcheck(const std::filesystem::path& mesh, const std::string& extra = "")
 {
     const auto tool = test::hexcheck();
     const auto result =
-        test::run_command("'" + tool->string() + "' '" + mesh.string() + "' -q --json - " + extra);
+        test::run_command(quoted(*tool) + " " + quoted(mesh) + " -q --json - " + extra);
     EXPECT_NE(result.exit_code, 2) << "hexcheck could not read " << mesh;
     return nlohmann::json::parse(result.output);
 }
@@ -190,8 +196,8 @@ TEST(QualityReport, agrees_with_hexcheck_on_random_distorted_hexes)
     write_hex_mesh(dir / "random.mesh", mesh);
     const auto tool = test::hexcheck();
     const auto result =
-        test::run_command("'" + tool->string() + "' '" + (dir / "random.mesh").string() +
-                          "' -q --sj-out '" + (dir / "sj.txt").string() + "'");
+        test::run_command(quoted(*tool) + " " + quoted(dir / "random.mesh") + " -q --sj-out " +
+                          quoted(dir / "sj.txt"));
     ASSERT_NE(result.exit_code, 2);
     const HexMesh read = read_hex_mesh(dir / "random.mesh");
     const std::vector<double> ours = scaled_jacobians(read);
@@ -259,9 +265,10 @@ INSTANTIATE_TEST_SUITE_P(SharedData,
                                            "competitors/rockerarm_gao16.mesh",
                                            "competitors/rockerarm_huang14.mesh",
                                            "competitors/rockerarm_li12.mesh"),
-                         [](const auto& info) {
-                             std::string name = info.param.substr(info.param.find('/') + 1);
-                             return name.substr(0, name.find('.'));
+                         [](const auto& param_info) {
+                             const std::string& path = param_info.param;
+                             const size_t begin = path.find('/') + 1;
+                             return path.substr(begin, path.find('.', begin) - begin);
                          });
 
 }  // namespace

@@ -37,8 +37,9 @@ TEST(Pillow, keeps_the_boundary_in_place_and_leaves_no_hex_with_two_boundary_fac
     const HexMesh grid = test::hex_grid(3, 3, 3);
     const PillowResult padded = pillow(grid);
     for (size_t v = 0; v < grid.points.size(); ++v) {
-        if (padded.point_copy[v] != no_index)
+        if (padded.point_copy[v] != no_index) {
             EXPECT_EQ(padded.mesh.points[padded.point_copy[v]], grid.points[v]);
+        }
     }
     const HexTopology topology = build_topology(padded.mesh);
     int n_with_two = 0;
