@@ -74,6 +74,23 @@ std::string pipeline_stats_json(const PipelineResult& r)
                                {"cones_finer", r.grading.n_cones_finer},
                                {"cones_dropped", r.grading.n_cones_dropped},
                                {"gridded_hexes", r.gridded.mesh.hexes.size()}};
+    const ProjectionStats& p = r.projected.stats;
+    j["projection"] = {{"boundary_points", p.n_boundary_points},
+                       {"closest_fallbacks", p.n_closest_fallbacks},
+                       {"folded_quads", p.n_folded_quads},
+                       {"folded_quads_left", p.n_folded_quads_left}};
+    const UntangleStats& u = r.untangled.stats;
+    j["untangling"] = {{"inverted_before", u.n_inverted_before},
+                       {"inverted_after", u.n_inverted_after},
+                       {"min_sj_after", u.min_sj_after},
+                       {"released_points", u.n_released_points},
+                       {"max_release_distance_rel", u.max_surface_distance_rel}};
+    const RaiseWorstStats& o = r.optimized.stats;
+    j["optimisation"] = {{"min_sj_before", o.min_sj_before},
+                         {"min_sj_after", o.min_sj_after},
+                         {"mean_sj_before", o.mean_sj_before},
+                         {"mean_sj_after", o.mean_sj_after},
+                         {"rounds_kept", o.n_rounds_kept}};
     return j.dump(2) + "\n";
 }
 
