@@ -123,7 +123,7 @@ public:
         for_each_point([&](std::size_t i) {
             const int v = points_[i];
             if (!only.empty() && !only[v]) return;
-Vec3 mean = Vec3::Zero();
+            Vec3 mean = Vec3::Zero();
             for (int w : neighbours_[v]) mean += x[w];
             mean /= static_cast<double>(neighbours_[v].size());
             const SurfacePoint foot = index_.closest_point(x[v]);
@@ -140,7 +140,9 @@ Vec3 mean = Vec3::Zero();
     // the count of those quads.
     int around_folds(const std::vector<Vec3>& x, double cos_angle, std::vector<char>& near) const
     {
-        auto cos_between = [](const Vec3& u, const Vec3& v) { return u.dot(v) / (u.norm() * v.norm()); };
+        auto cos_between = [](const Vec3& u, const Vec3& v) {
+            return u.dot(v) / (u.norm() * v.norm());
+        };
         std::vector<char> folded(x.size(), 0);
         int n_folded = 0;
         for (std::size_t t = 0; t + 1 < triangles_.size(); t += 2) {

@@ -348,7 +348,8 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
         for (size_t v = 0; v < n_points; ++v) {
             if (!region[v] || is_locked[v]) continue;
             const double band = banded.empty() || !banded[v] ? 0 : band_width[v];
-            if (auto m = make_mover(static_cast<int>(v), result.mesh.points[v], n_variables, band)) {
+            const Vec3& at = result.mesh.points[v];
+            if (auto m = make_mover(static_cast<int>(v), at, n_variables, band)) {
                 n_variables += static_cast<int>(m->basis.cols());
                 movers.push_back(std::move(*m));
             }
