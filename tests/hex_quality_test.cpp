@@ -104,6 +104,26 @@ TEST(QualityReport, grid_is_conforming_closed_genus_zero)
     EXPECT_TRUE(r.is_valid());
 }
 
+TEST(QualityReport, edges_and_edge_ratio_see_what_the_scaled_jacobian_does_not)
+{
+    // A 2 x 1 x 1 grid stretched to boxes of 1 x 1 x 4: every hex has SJ 1 and edge ratio 4.
+    HexMesh mesh = test::hex_grid(2, 1, 1);
+    for (Vec3& p : mesh.points) p.z() *= 4;
+    QualityReport r = evaluate_quality(mesh);
+    EXPECT_DOUBLE_EQ(r.min_sj, 1.0);
+    EXPECT_DOUBLE_EQ(r.min_edge, 1.0);
+    EXPECT_DOUBLE_EQ(r.max_edge, 4.0);
+    EXPECT_DOUBLE_EQ(r.mean_edge, (8 * 1.0 + 4 * 4.0) / 12);
+    EXPECT_DOUBLE_EQ(r.max_edge_ratio, 4.0);
+    // One edge shortened to a hundredth of the others': the hex stays valid, the ratio shows it.
+    mesh = test::hex_grid(1, 1, 1);
+    mesh.points[mesh.hexes[0][1]] = mesh.points[mesh.hexes[0][0]] + Vec3(0.01, 0, 0);
+    r = evaluate_quality(mesh);
+    EXPECT_GT(r.min_sj, 0);
+    EXPECT_NEAR(r.min_edge, 0.01, 1e-12);
+    EXPECT_GT(r.max_edge_ratio, 99);
+}
+
 TEST(QualityReport, ring_has_genus_one)
 {
     const QualityReport r = evaluate_quality(test::hex_ring(12));
@@ -224,6 +244,10 @@ TEST_P(ReferenceMesh, quality_agrees_with_hexcheck)
     EXPECT_NEAR(ours.min_sj, sj["min"].get<double>(), 1e-9);
     EXPECT_NEAR(ours.mean_sj, sj["mean"].get<double>(), 1e-9);
     EXPECT_EQ(ours.n_inverted, sj["inverted"].get<int>());
+    const auto& edges = theirs["mesh"]["edge_length"];
+    EXPECT_NEAR(ours.min_edge, edges["min"].get<double>(), 1e-12 * ours.max_edge);
+    EXPECT_NEAR(ours.mean_edge, edges["mean"].get<double>(), 1e-9 * ours.mean_edge);
+    EXPECT_NEAR(ours.max_edge, edges["max"].get<double>(), 1e-12 * ours.max_edge);
     const auto& histogram = sj["histogram"];
     EXPECT_EQ(ours.sj_histogram[0], histogram["<=0"].get<int>());
     EXPECT_EQ(ours.sj_histogram[10], histogram["0.9-1.0"].get<int>());

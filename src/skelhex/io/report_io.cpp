@@ -44,6 +44,10 @@ std::string quality_report_json(const QualityReport& r)
                             {"degenerate", r.n_degenerate},
                             {"worst_hex", r.worst_hex},
                             {"histogram", histogram}};
+    j["edges"] = {{"min", r.min_edge},
+                  {"mean", r.mean_edge},
+                  {"max", r.max_edge},
+                  {"max_edge_ratio", r.max_edge_ratio}};
     const BoundaryTopology& b = r.boundary;
     j["topology"] = {{"conforming", r.is_conforming()},
                      {"components", r.n_components},
@@ -91,6 +95,9 @@ std::string quality_report_text(const QualityReport& r)
     s << "histogram: <=0 " << r.sj_histogram[0];
     for (int i = 1; i <= 10; ++i) s << " | " << fixed_text(0.1 * (i - 1), 1) << "+ " << r.sj_histogram[i];
     s << "\n";
+    s << "edges: min " << general(r.min_edge) << ", mean " << general(r.mean_edge) << ", max "
+      << general(r.max_edge) << "; largest edge ratio in a hex " << general(r.max_edge_ratio)
+      << "\n";
     const BoundaryTopology& b = r.boundary;
     s << "conforming " << (r.is_conforming() ? "yes" : "no") << ", components " << r.n_components
       << ", boundary " << b.n_quads << " quads, "

@@ -3,6 +3,7 @@
 #include "skelhex/quality/quality_report.h"
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "skelhex/core/parallel.h"
@@ -57,6 +58,24 @@ QualityReport quality_of(const HexMesh& mesh, const HexTopology& topology)
         ++report.sj_histogram[histogram_bin(sj)];
     }
     if (!mesh.hexes.empty()) report.mean_sj = sum / static_cast<double>(mesh.hexes.size());
+
+    double edge_sum = 0;
+    report.min_edge = mesh.hexes.empty() ? 0 : std::numeric_limits<double>::infinity();
+    for (const auto& hex : mesh.hexes) {
+        double shortest = std::numeric_limits<double>::infinity(), longest = 0;
+        for (const auto& [a, b] : hex_edges) {
+            const double length = (mesh.points[hex[a]] - mesh.points[hex[b]]).norm();
+            shortest = std::min(shortest, length);
+            longest = std::max(longest, length);
+            edge_sum += length;
+        }
+        report.min_edge = std::min(report.min_edge, shortest);
+        report.max_edge = std::max(report.max_edge, longest);
+        report.max_edge_ratio = std::max(
+            report.max_edge_ratio,
+            shortest > 0 ? longest / shortest : std::numeric_limits<double>::infinity());
+    }
+    if (!mesh.hexes.empty()) report.mean_edge = edge_sum / (12.0 * mesh.hexes.size());
 
     report.n_components = hex_components(topology);
     report.n_interior_faces = topology.n_interior_faces;

@@ -26,6 +26,14 @@ struct QualityReport {
     std::array<int, 11> sj_histogram{};
     int worst_hex = no_index;  ///< a hex of minimum SJ
 
+    /// Over the 12 edges of every hex, as hexcheck: lengths the scaled Jacobian does not see.
+    double min_edge = 0;
+    double mean_edge = 0;
+    double max_edge = 0;
+    /// The largest over the hexes of Verdict's edge ratio, longest over shortest edge (infinite
+    /// for a hex with a null edge).
+    double max_edge_ratio = 0;
+
     int n_components = 0;            ///< hex components through shared faces
     int n_interior_faces = 0;
     int n_nonmanifold_faces = 0;     ///< quads in more than two hexes
