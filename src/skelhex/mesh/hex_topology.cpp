@@ -264,7 +264,8 @@ PointCorners point_corners(const std::vector<std::array<int, 8>>& hexes, size_t 
     result.corner.resize(result.first[n_points]);
     std::vector<int> fill(result.first.begin(), result.first.end() - 1);
     for (size_t h = 0; h < hexes.size(); ++h) {
-        for (int lv = 0; lv < 8; ++lv) result.corner[fill[hexes[h][lv]]++] = static_cast<int>(8 * h + lv);
+        for (int lv = 0; lv < 8; ++lv)
+            result.corner[fill[hexes[h][lv]]++] = static_cast<int>(8 * h + lv);
     }
     return result;
 }

@@ -1196,7 +1196,8 @@ UntangleResult untangle(const HexMesh& mesh,
             held[v] = surface.on_surface[v] && !is_locked[v];
             if (held[v]) projected.points[v] = surface.closest_on_surface(projected.points[v]).point;
         }
-        UntangleResult held_run = run(projected, held, grow_by_rings(best.mesh, released, active_rings), options);
+        UntangleResult held_run =
+            run(projected, held, grow_by_rings(best.mesh, released, active_rings), options);
         const bool fair = held_run.stats.min_sj_after >= options.release_below_sj;
         if (not_worse(held_run.stats, best.stats) ||
             (fair && held_run.stats.n_inverted_after <= best.stats.n_inverted_after)) {
