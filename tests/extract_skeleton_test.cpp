@@ -16,6 +16,7 @@
 #include "skelhex/io/skeleton_io.h"
 #include "skelhex/io/tri_mesh_io.h"
 #include "skelhex/mesh/skeleton_arcs.h"
+#include "skelhex/mesh/surface_index.h"
 #include "skelhex/mesh/surface_repair.h"
 
 namespace skelhex {
@@ -242,6 +243,24 @@ TEST(ExtractSkeleton, rockerarm_has_exactly_one_cycle)
     EXPECT_EQ(extracted.stats.genus, 1);
     EXPECT_EQ(skeleton_cycles(extracted.skeleton), 1);
     EXPECT_EQ(skeleton_components(extracted.skeleton), 1);
+}
+
+// The flow's loop goes round the hole, its thin side included: the two junctions it joins are
+// no split crossing to merge (merged, they sat in the hole, and the loop lay on one side of it).
+TEST(ExtractSkeleton, rockerarm_loop_goes_round_the_hole)
+{
+    const auto path = test::shared_data("surfaces/rockerarm.obj");
+    if (!path) GTEST_SKIP() << "shared data not found";
+    const TriMesh surface = repair_surface(read_tri_mesh(*path).mesh).mesh;
+    const SurfaceIndex index(surface);
+    const Skeleton s = extract_skeleton(surface).skeleton;
+    double worst_outside = 0;
+    for (const Vec3& p : s.points) {
+        if (!index.contains(p)) worst_outside = std::max(worst_outside, index.distance(p));
+    }
+    // The merged node sat 0.096 diagonals outside, in the hole; the thin side's nodes are within
+    // 0.015 of the wall.
+    EXPECT_LT(worst_outside, 0.03 * index.bbox_diagonal());
 }
 
 }  // namespace

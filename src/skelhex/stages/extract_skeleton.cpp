@@ -453,8 +453,8 @@ bool is_split_crossing(const Skeleton& s,
 }
 
 /// Merges the two junctions joined by the shortest arc, relative to their radius, when it is
-/// below merge_factor (or below crossing_factor for a split crossing). A cycle arc is never
-/// merged; parallel arcs between the pair become cycles.
+/// below merge_factor (or below crossing_factor for a split crossing) and the merged node is
+/// inside the surface. A cycle arc is never merged; parallel arcs between the pair become cycles.
 bool merge_one_junction_pair(Skeleton& s,
                              const SurfaceIndex& index,
                              const ExtractSkeletonOptions& options)
@@ -472,7 +472,9 @@ bool merge_one_junction_pair(Skeleton& s,
         const bool mergeable =
             ratio < options.merge_factor ||
             (ratio < options.crossing_factor && is_split_crossing(s, scale, arcs, arcs[k]));
-        if (mergeable && ratio < best_ratio) {
+        // The merged node sits half-way between the two, which for the two junctions of a ring
+        // (rockerarm's boss) is in the hole.
+        if (mergeable && ratio < best_ratio && index.contains(0.5 * (s.points[a] + s.points[b]))) {
             best_ratio = ratio;
             best = k;
         }
