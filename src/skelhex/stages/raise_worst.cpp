@@ -42,6 +42,7 @@ public:
     Energy(const HexMesh& mesh,
            std::vector<Mover> movers,
            const std::vector<int>& hexes,
+           const std::vector<double>& edge_floor,
            const RaiseWorstOptions& options)
         : mesh_(mesh),
           movers_(std::move(movers)),
@@ -58,10 +59,12 @@ public:
                 const int a = mesh.hexes[h][e[0]], b = mesh.hexes[h][e[1]];
                 const double length = (mesh.points[a] - mesh.points[b]).norm();
                 sum += length;
+                const double lowest = 0.5 * (edge_floor[a] + edge_floor[b]);
+                const double least = std::max(min_length_ratio * length, std::min(length, lowest));
                 if (a < b)
-                    edges_.push_back({a, b, length});
+                    edges_.push_back({a, b, least});
                 else
-                    edges_.push_back({b, a, length});
+                    edges_.push_back({b, a, least});
             }
         }
         if (sum > 0) unit_ = sum / (12.0 * static_cast<double>(hexes.size()));
@@ -129,15 +132,14 @@ public:
                 add_gradient(grad, mesh_.hexes[hexes_[i]][lv], -corner_grad_[8 * i + lv]);
         }
         // A scaled Jacobian does not see an edge shrink: a penalty keeps every edge above half
-        // its length.
+        // its length and above its floor (or its length, when shorter).
         for (const Edge& e : edges_) {
             const Vec3 d = points_[e.a] - points_[e.b];
             const double length = d.norm();
-            const double shortfall = 1 - length / (min_length_ratio * e.length);
+            const double shortfall = 1 - length / e.least;
             if (!(shortfall > 0) || !(length > 0)) continue;
             energy += length_weight * shortfall * shortfall;
-            const Vec3 g =
-                -2 * length_weight * shortfall / (min_length_ratio * e.length) * d / length;
+            const Vec3 g = -2 * length_weight * shortfall / e.least * d / length;
             add_gradient(grad, e.a, g);
             add_gradient(grad, e.b, -g);
         }
@@ -170,7 +172,7 @@ private:
 
     struct Edge {
         int a, b;
-        double length;  ///< at the start
+        double least;  ///< shorter is penalised
     };
 
     /// The 9 frame values of hex hexes_[i] and their gradients with respect to the 3 edges.
@@ -322,8 +324,9 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
     result.stats.mean_sj_before = result.stats.mean_sj_after = mean(sj);
     if (sj.empty()) return result;
     const PointCorners corners_at = point_corners(mesh.hexes, n_points);
-    std::vector<double> band_width = mean_edge_lengths(mesh);
+    std::vector<double> band_width = mean_edge_lengths(mesh), edge_floor = band_width;
     for (double& w : band_width) w *= options.surface_band;
+    for (double& w : edge_floor) w *= options.min_edge;
     const size_t n_hexes = sj.size();
     const size_t n_worst = std::clamp<size_t>(
         static_cast<size_t>(std::ceil(options.fraction * static_cast<double>(n_hexes))), 1,
@@ -368,7 +371,7 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
         for (size_t k = 0; k < touched.size(); ++k) old_sj[k] = sj[touched[k]];
         const double old_min = minimum(old_sj);
 
-        Energy energy(result.mesh, movers, touched, options);
+        Energy energy(result.mesh, movers, touched, edge_floor, options);
         Eigen::VectorXd x = Eigen::VectorXd::Zero(energy.n_variables());
         LBFGSpp::LBFGSParam<double> param;
         param.m = 7;

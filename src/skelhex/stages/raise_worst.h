@@ -21,6 +21,9 @@ struct RaiseWorstOptions {
                                 ///< ring around them may leave the surface (a penalty keeps
                                 ///< them near it), as a fraction of their mean edge length
                                 ///< (0: they stay on it)
+    double min_edge = 0.1;  ///< a penalty keeps every edge above this fraction of the mean edge
+                            ///< length at its ends in the input mesh (or, already shorter, from
+                            ///< shortening), and above half its length at the start of a round
 };
 
 struct RaiseWorstStats {

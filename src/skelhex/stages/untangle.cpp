@@ -431,11 +431,13 @@ public:
              size_t n_points,
              const std::vector<bool>& is_movable,
              const std::vector<bool>& is_sliding,
-             std::function<UntangleSurfacePoint(const Vec3&)> project)
+             std::function<UntangleSurfacePoint(const Vec3&)> project,
+             std::vector<double> min_edge = {})
         : hexes_(hexes),
           is_movable_(is_movable),
           is_sliding_(is_sliding),
-          project_(std::move(project))
+          project_(std::move(project)),
+          min_edge_(std::move(min_edge))
     {
         PointCorners corners = point_corners(hexes, n_points);
         first_ = std::move(corners.first);
@@ -677,6 +679,8 @@ private:
                 direction.normalize();
             }
             auto passes = [&](double required_gain) {
+                // Untangling comes first: a point of an inverted hex may move anywhere.
+                if (old_min > 0 && !keeps_edges(pos, v, start)) return false;
                 if (!raise_mean_ &&
                     !(point_quality(pos, v, nullptr, nullptr, scratch) > q0 + min_gain)) {
                     return false;
@@ -732,6 +736,25 @@ private:
         return moved;
     }
 
+    /// False when an edge at v, moved there from `start`, is now shorter than both its floor
+    /// (the mean of min_edge_ at its ends) and its length from `start`.
+    bool keeps_edges(const std::vector<double>& pos, int v, const Vec3& start) const
+    {
+        if (min_edge_.empty()) return true;
+        const Vec3 x = point_at(pos, v);
+        for (int k = first_[v]; k < first_[v + 1]; ++k) {
+            const auto [h, lv] = incident_[k];
+            for (int j = 1; j < 4; ++j) {
+                const int w = hexes_[h][hex_corner_frames[lv][j]];
+                const Vec3 y = point_at(pos, w);
+                const double length = (x - y).norm();
+                if (length < 0.5 * (min_edge_[v] + min_edge_[w]) && length < (start - y).norm())
+                    return false;
+            }
+        }
+        return true;
+    }
+
     std::array<Vec3, 8> corners_of(const std::vector<double>& pos, int h) const
     {
         std::array<Vec3, 8> p;
@@ -743,6 +766,7 @@ private:
     const std::vector<bool>& is_movable_;
     const std::vector<bool>& is_sliding_;
     std::function<UntangleSurfacePoint(const Vec3&)> project_;
+    std::vector<double> min_edge_;  ///< per point, in scaled coordinates; empty: no limit
     std::vector<int> first_;
     std::vector<Incidence> incident_;
     bool raise_mean_ = false;
@@ -992,11 +1016,17 @@ UntangleResult Untangler::run()
         // Polish: local max-min SJ moves of the interior points of the worst hexes.
         std::vector<bool> is_sliding(n_points, false);
         for (size_t v = 0; v < is_sliding_.size(); ++v) is_sliding[v] = is_sliding_[v] && surface_;
+        std::vector<double> min_edge;  // in scaled coordinates
+        if (options_.polish_min_edge > 0) {
+            min_edge.resize(n_points);
+            for (size_t v = 0; v < n_points; ++v)
+                min_edge[v] = options_.polish_min_edge * target_size_[v] / scale_;
+        }
         Polisher polisher(problem_.hexes, n_points, is_movable, is_sliding, [this](const Vec3& u) {
             UntangleSurfacePoint foot = surface_->closest_on_surface(origin_ + scale_ * u);
             foot.point = (foot.point - origin_) / scale_;
             return foot;
-        });
+        }, min_edge);
         struct Polished {
             SjSummary summary;
             int n_moves = 0;

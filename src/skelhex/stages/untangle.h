@@ -59,6 +59,10 @@ struct UntangleOptions {
     int polish_iterations = 8;       ///< sweeps of it over the worst hexes (raises the minimum)
     double polish_fraction = 0.01;   ///< fraction of the hexes, worst first, whose free points a
                                      ///< sweep moves (at least one hex)
+    double polish_min_edge = 0.25;   ///< no polish move of a point whose hexes are all valid
+                                     ///< shortens an edge below this fraction of the target size
+                                     ///< (mean of its two ends); the scaled Jacobian does not see
+                                     ///< an edge collapse. 0: no such limit
     double surface_normal_weight = 100;  ///< w of SurfaceAttraction
     double surface_tangent_weight = 1;   ///< w_t of SurfaceAttraction
     int release_rounds = 3;  ///< surface mode: the on-surface points start held on S; each
