@@ -334,6 +334,7 @@ class Bench:
             "hexes": rep.get("hexes"), "min_sj": sj.get("min"), "avg_sj": sj.get("mean"),
             "inverted": sj.get("inverted"), "valid": rep.get("valid"),
             "mean_rel": dist.get("mean_rel"), "hausdorff_rel": dist.get("hausdorff_rel"),
+            "max_edge_ratio": rep.get("edges", {}).get("max_edge_ratio"),
         })
         return res
 
@@ -598,10 +599,11 @@ def write_markdown(path: Path, res: dict) -> None:
     # main table
     L.append("## Results per model\n")
     L.append("| model | variant | skeleton | input tris | hexes | min SJ | avg SJ | inverted | "
-             "mean dist % | Hausdorff % | valid | time s (runs) | peak RSS MB | "
-             "paper Table 1: hexes, min/avg SJ | LMPS16 mesh (recomputed): hexes, min/avg SJ | "
-             "other meshes (recomputed): hexes, min/avg SJ |")
-    L.append("|" + "---|" * 16)
+             "largest edge ratio | mean dist % | Hausdorff % | valid | time s (runs) | "
+             "peak RSS MB | paper Table 1: hexes, min/avg SJ | "
+             "LMPS16 mesh (recomputed): hexes, min/avg SJ (largest edge ratio) | "
+             "other meshes (recomputed): hexes, min/avg SJ (largest edge ratio) |")
+    L.append("|" + "---|" * 17)
     refs_by_model: dict[str, list] = {}
     for r in res["references"]:
         refs_by_model.setdefault(r["model"], []).append(r)
@@ -614,6 +616,9 @@ def write_markdown(path: Path, res: dict) -> None:
                 cells.append(f"{r['file']}: error")
                 continue
             s = f"{kilo(hc['hexes'])} {hc['min_sj']:.3f}/{hc['avg_sj']:.3f}"
+            ratio = r.get("quality", {}).get("max_edge_ratio")
+            if ratio is not None:
+                s += f" (edge ratio {ratio:.0f})"
             if hc.get("inverted"):
                 s += f" ({hc['inverted']} inv.)"
             cells.append(s)
@@ -632,14 +637,16 @@ def write_markdown(path: Path, res: dict) -> None:
             why = " ".join(rec.get("failure", "").split())[:120].replace("|", "/")
             L.append(f"| {rec['model']} | {rec['variant']} | {skel} | {rec['input_triangles']} | "
                      f"**failed**: {why} |" +
-                     " |" * 10 + f" {pcell} | {ref_cell(own)} | {others_cell} |")
+                     " |" * 11 + f" {pcell} | {ref_cell(own)} | {others_cell} |")
             continue
         hc = rec["hexcheck"]
         nruns = len(rec["wall_s_all"])
         L.append(
             f"| {rec['model']} | {rec['variant']} | {skel} | {rec['input_triangles']} | "
             f"{fmt(hc.get('hexes'), 'd')} | {fmt(hc.get('min_sj'))} | {fmt(hc.get('avg_sj'))} | "
-            f"{fmt(hc.get('inverted'), 'd')} | {pct(hc.get('mean_rel'))} | "
+            f"{fmt(hc.get('inverted'), 'd')} | "
+            f"{fmt(rec.get('quality', {}).get('max_edge_ratio'), '.1f')} | "
+            f"{pct(hc.get('mean_rel'))} | "
             f"{pct(hc.get('hausdorff_rel'))} | {fmt(hc.get('valid'))} | "
             f"{rec['wall_s_median']:.2f} ({nruns}) | {rec['peak_rss_kb_max'] / 1024:.0f} | "
             f"{pcell} | {ref_cell(own)} | {others_cell} |")
