@@ -432,7 +432,7 @@ public:
              const std::vector<bool>& is_movable,
              const std::vector<bool>& is_sliding,
              std::function<UntangleSurfacePoint(const Vec3&)> project,
-             std::vector<double> min_edge = {})
+             std::vector<double> min_edge)
         : hexes_(hexes),
           is_movable_(is_movable),
           is_sliding_(is_sliding),
