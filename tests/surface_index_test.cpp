@@ -241,6 +241,23 @@ TEST(SurfaceDistance, is_reproducible_for_a_seed)
     EXPECT_NEAR(a.mean_a_to_b, c.mean_a_to_b, 0.2 * a.mean_a_to_b);
 }
 
+TEST(SurfaceDistance, an_index_built_beforehand_gives_the_same_bits)
+{
+    const TriMesh sphere = icosphere(2);
+    TriMesh bumpy = sphere;
+    for (std::size_t i = 0; i < bumpy.points.size(); ++i) bumpy.points[i] *= 1 + 0.01 * (i % 3);
+    SurfaceDistanceOptions options;
+    options.n_samples = 3000;
+    const SurfaceDistance a = surface_distance(sphere, bumpy, options);
+    const SurfaceDistance b = surface_distance(sphere, bumpy, SurfaceIndex(bumpy), options);
+    EXPECT_EQ(a.mean_a_to_b, b.mean_a_to_b);
+    EXPECT_EQ(a.mean_b_to_a, b.mean_b_to_a);
+    EXPECT_EQ(a.max_a_to_b, b.max_a_to_b);
+    EXPECT_EQ(a.max_b_to_a, b.max_b_to_a);
+    EXPECT_EQ(a.diagonal, b.diagonal);
+    EXPECT_GT(a.hausdorff, 0);
+}
+
 TEST(SurfaceDistance, rejects_surfaces_without_triangles)
 {
     EXPECT_THROW(surface_distance(TriMesh{}, cube()), InputError);

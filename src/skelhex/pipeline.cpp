@@ -140,7 +140,7 @@ PipelineResult run_pipeline(const TriMesh& surface,
                    rs.mean_sj_before, " -> ", rs.mean_sj_after, ", ", rs.n_rounds_kept,
                    " rounds kept"));
 
-    r.quality = evaluate_quality(r.optimized.mesh, surface, options.report_distance);
+    r.quality = evaluate_quality(r.optimized.mesh, surface, index, options.report_distance);
     clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));
     return r;
 }

@@ -148,8 +148,18 @@ SurfaceDistance surface_distance(const TriMesh& a,
     if (a.triangles.empty() || b.triangles.empty()) {
         throw InputError("surface_distance: a surface has no triangles");
     }
+    return surface_distance(a, b, SurfaceIndex(b), options);
+}
+
+SurfaceDistance surface_distance(const TriMesh& a,
+                                 const TriMesh& b,
+                                 const SurfaceIndex& index_b,
+                                 const SurfaceDistanceOptions& options)
+{
+    if (a.triangles.empty() || b.triangles.empty()) {
+        throw InputError("surface_distance: a surface has no triangles");
+    }
     const SurfaceIndex index_a(a);
-    const SurfaceIndex index_b(b);
     std::mt19937_64 generator(options.seed);
     const OneSided ab = one_sided(a, index_b, options.n_samples, generator);
     const OneSided ba = one_sided(b, index_a, options.n_samples, generator);

@@ -8,6 +8,8 @@
 
 namespace skelhex {
 
+class SurfaceIndex;
+
 /// Two-sided sampled distance between two triangle surfaces, as Metro measures it.
 struct SurfaceDistance {
     double mean_a_to_b = 0;  ///< mean over area-uniform samples of a
@@ -27,6 +29,12 @@ struct SurfaceDistanceOptions {
 /// Measures how far surface a (a hex boundary, say) is from the reference surface b.
 SurfaceDistance surface_distance(const TriMesh& a,
                                  const TriMesh& b,
+                                 const SurfaceDistanceOptions& options = {});
+
+/// The same with an index of b already built (SurfaceIndex(b)), which is then not rebuilt.
+SurfaceDistance surface_distance(const TriMesh& a,
+                                 const TriMesh& b,
+                                 const SurfaceIndex& index_b,
                                  const SurfaceDistanceOptions& options = {});
 
 }  // namespace skelhex

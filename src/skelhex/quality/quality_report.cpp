@@ -110,4 +110,16 @@ QualityReport evaluate_quality(const HexMesh& mesh,
     return report;
 }
 
+QualityReport evaluate_quality(const HexMesh& mesh,
+                               const TriMesh& surface,
+                               const SurfaceIndex& surface_index,
+                               const SurfaceDistanceOptions& options)
+{
+    const HexTopology topology = build_topology(mesh);
+    QualityReport report = quality_of(mesh, topology);
+    report.distance = surface_distance(boundary_triangles(mesh, topology.boundary), surface,
+                                       surface_index, options);
+    return report;
+}
+
 }  // namespace skelhex

@@ -66,4 +66,10 @@ QualityReport evaluate_quality(const HexMesh& mesh,
                                const TriMesh& surface,
                                const SurfaceDistanceOptions& options = {});
 
+/// The same with the surface's index already built (SurfaceIndex(surface)).
+QualityReport evaluate_quality(const HexMesh& mesh,
+                               const TriMesh& surface,
+                               const SurfaceIndex& surface_index,
+                               const SurfaceDistanceOptions& options = {});
+
 }  // namespace skelhex
