@@ -134,7 +134,10 @@ REFERENCES = [
      "own frame"),
 ]
 
-VARIANTS = {"default": [], "no-scaling": ["--no-resolution-scaling"]}
+VARIANTS = {"default": [], "no-scaling": ["--no-resolution-scaling"], "extracted": []}
+# Variants that leave the skeleton out, so that skelhex extracts one: run on the models that have
+# a skeleton only (the others are extracted in every variant).
+EXTRACTING_VARIANTS = {"extracted"}
 
 
 # ------------------------------------------------------------------------------------------------
@@ -359,6 +362,8 @@ class Bench:
 
     # -- one model ------------------------------------------------------------------------
     def run_model(self, name, surface_rel, skeleton_rel, paper_key, group, variant) -> dict:
+        if variant in EXTRACTING_VARIANTS:
+            skeleton_rel = None
         surface = self.data / surface_rel
         skeleton = self.data / skeleton_rel if skeleton_rel else None
         n_runs = (self.args.repeat if name in self.args.timing_models else self.args.repeat_others)
@@ -794,7 +799,8 @@ def main() -> int:
     ap.add_argument("--quick", action="store_true", help="1 run of every model")
     ap.add_argument("--variants", default="default,no-scaling",
                     help="comma-separated: default, no-scaling (= skelhex mesh "
-                         "--no-resolution-scaling; skipped with a note when unsupported)")
+                         "--no-resolution-scaling; skipped with a note when unsupported), "
+                         "extracted (the models that have a skeleton, run without it)")
     ap.add_argument("--no-references", action="store_true", help="skip reference_hex/")
     ap.add_argument("--samples", type=int, default=200000,
                     help="distance samples per side for hexcheck and skelhex quality")
@@ -865,7 +871,7 @@ def main() -> int:
     models = []
     for v in run_variants:
         for m in MODELS:
-            if m[0] not in selected:
+            if m[0] not in selected or (v in EXTRACTING_VARIANTS and m[2] is None):
                 continue
             missing = [p for p in (m[1], m[2]) if p and not (args.data / p).exists()]
             if missing:
