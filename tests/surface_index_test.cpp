@@ -223,11 +223,18 @@ TEST(SurfaceDistance, matches_the_analytic_distance_between_nested_cubes)
     EXPECT_LT(d.mean_b_to_a, 0.0516);
 }
 
+/// icosphere(2) with its points pushed out by 0, 1 or 2 %.
+TriMesh bumpy_sphere()
+{
+    TriMesh bumpy = icosphere(2);
+    for (std::size_t i = 0; i < bumpy.points.size(); ++i) bumpy.points[i] *= 1 + 0.01 * (i % 3);
+    return bumpy;
+}
+
 TEST(SurfaceDistance, is_reproducible_for_a_seed)
 {
     const TriMesh sphere = icosphere(2);
-    TriMesh bumpy = sphere;
-    for (std::size_t i = 0; i < bumpy.points.size(); ++i) bumpy.points[i] *= 1 + 0.01 * (i % 3);
+    const TriMesh bumpy = bumpy_sphere();
     SurfaceDistanceOptions options;
     options.n_samples = 3000;
     const SurfaceDistance a = surface_distance(sphere, bumpy, options);
@@ -244,8 +251,7 @@ TEST(SurfaceDistance, is_reproducible_for_a_seed)
 TEST(SurfaceDistance, an_index_built_beforehand_gives_the_same_bits)
 {
     const TriMesh sphere = icosphere(2);
-    TriMesh bumpy = sphere;
-    for (std::size_t i = 0; i < bumpy.points.size(); ++i) bumpy.points[i] *= 1 + 0.01 * (i % 3);
+    const TriMesh bumpy = bumpy_sphere();
     SurfaceDistanceOptions options;
     options.n_samples = 3000;
     const SurfaceDistance a = surface_distance(sphere, bumpy, options);

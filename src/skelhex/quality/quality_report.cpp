@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "skelhex/core/parallel.h"
+#include "skelhex/mesh/surface_index.h"
 #include "skelhex/quality/hex_quality.h"
 
 namespace skelhex {
@@ -104,10 +105,7 @@ QualityReport evaluate_quality(const HexMesh& mesh,
                                const TriMesh& surface,
                                const SurfaceDistanceOptions& options)
 {
-    const HexTopology topology = build_topology(mesh);
-    QualityReport report = quality_of(mesh, topology);
-    report.distance = surface_distance(boundary_triangles(mesh, topology.boundary), surface, options);
-    return report;
+    return evaluate_quality(mesh, surface, SurfaceIndex(surface), options);
 }
 
 QualityReport evaluate_quality(const HexMesh& mesh,
