@@ -991,8 +991,7 @@ UntangleResult Untangler::run()
         stats_.min_sj_untangled = current.min;
 
         // Smoothing at ε tiny. The energy optimum is not the max-min SJ one, so smoothing may
-        // lower the minimum: keep the best (n_inverted, min SJ) state seen as well as the last,
-        // polish both and return the better.
+        // lower the minimum: the best (n_inverted, min SJ) state seen goes on to the polish.
         std::vector<double> best_pos = pos_;
         SjSummary best = current;
         objective.eps = tiny_epsilon;
@@ -1027,35 +1026,12 @@ UntangleResult Untangler::run()
             foot.point = (foot.point - origin_) / scale_;
             return foot;
         }, min_edge);
-        struct Polished {
-            SjSummary summary;
-            int n_moves = 0;
-        };
-        auto polish = [&](Polisher& p, std::vector<double>& pos) {
-            std::vector<double> q = hex_sjs(problem_.hexes, pos);
-            const int n_moves = p.run(pos, q, options_.polish_all_sweeps, 1.0) +
-                                p.run(pos, q, options_.polish_mean_sweeps, 1.0, true) +
-                                p.run(pos, q, options_.polish_iterations, options_.polish_fraction);
-            return Polished{summarise(q), n_moves};
-        };
-        if (current.n_inverted > best.n_inverted) pos_ = best_pos;
-        // The two polishes are independent and each is serial: side by side, the result does
-        // not depend on the thread count.
-        const bool has_best = best_pos != pos_;
-        Polisher other = polisher;
-        Polished last, kept;
-        parallel_for(has_best ? 2 : 1, [&](std::size_t begin, std::size_t end) {
-            for (std::size_t i = begin; i < end; ++i) {
-                if (i == 0) last = polish(polisher, pos_);
-                else kept = polish(other, best_pos);
-            }
-        });
-        stats_.n_polish_moves = last.n_moves;
-        if (has_best && not_worse(kept.summary, last.summary) &&
-            !not_worse(last.summary, kept.summary)) {
-            pos_ = std::move(best_pos);
-            stats_.n_polish_moves = kept.n_moves;
-        }
+        if (not_worse(best, current) && !not_worse(current, best)) pos_ = std::move(best_pos);
+        std::vector<double> polished_sj = hex_sjs(problem_.hexes, pos_);
+        stats_.n_polish_moves =
+            polisher.run(pos_, polished_sj, options_.polish_all_sweeps, 1.0) +
+            polisher.run(pos_, polished_sj, options_.polish_mean_sweeps, 1.0, true) +
+            polisher.run(pos_, polished_sj, options_.polish_iterations, options_.polish_fraction);
         stats_.n_evaluations = objective.n_evaluations;
     } else {
         stats_.min_sj_untangled = current.min;
