@@ -158,6 +158,12 @@ CommandResult run_command(const std::string& command)
     return result;
 }
 
+std::string quoted(const std::filesystem::path& path)
+{
+    // Appended, not "'" + s: GCC 12 warns falsely (-Wrestrict) on that.
+    return std::string("'").append(path.string()).append("'");
+}
+
 std::optional<std::filesystem::path> hexcheck()
 {
     static const std::optional<std::filesystem::path> found = []() -> std::optional<std::filesystem::path> {

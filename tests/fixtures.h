@@ -51,4 +51,7 @@ struct CommandResult {
 };
 CommandResult run_command(const std::string& command);
 
+/// A path as one shell word, in single quotes.
+std::string quoted(const std::filesystem::path& path);
+
 }  // namespace skelhex::test

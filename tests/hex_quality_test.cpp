@@ -170,17 +170,11 @@ TEST(QualityReport, two_cubes_sharing_an_edge_have_nonmanifold_boundary)
 
 // --- agreement with ../shared/tools/hexcheck -------------------------------------------------
 
-// A shell word in single quotes (appended, not "'" + s: GCC 12 warns falsely on that).
-std::string quoted(const std::filesystem::path& path)
-{
-    return std::string("'").append(path.string()).append("'");
-}
-
 nlohmann::json run_hexcheck(const std::filesystem::path& mesh, const std::string& extra = "")
 {
     const auto tool = test::hexcheck();
     const auto result =
-        test::run_command(quoted(*tool) + " " + quoted(mesh) + " -q --json - " + extra);
+        test::run_command(test::quoted(*tool) + " " + test::quoted(mesh) + " -q --json - " + extra);
     EXPECT_NE(result.exit_code, 2) << "hexcheck could not read " << mesh;
     return nlohmann::json::parse(result.output);
 }
@@ -216,8 +210,8 @@ TEST(QualityReport, agrees_with_hexcheck_on_random_distorted_hexes)
     write_hex_mesh(dir / "random.mesh", mesh);
     const auto tool = test::hexcheck();
     const auto result =
-        test::run_command(quoted(*tool) + " " + quoted(dir / "random.mesh") + " -q --sj-out " +
-                          quoted(dir / "sj.txt"));
+        test::run_command(test::quoted(*tool) + " " + test::quoted(dir / "random.mesh") +
+                          " -q --sj-out " + test::quoted(dir / "sj.txt"));
     ASSERT_NE(result.exit_code, 2);
     const HexMesh read = read_hex_mesh(dir / "random.mesh");
     const std::vector<double> ours = scaled_jacobians(read);

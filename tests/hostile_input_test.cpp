@@ -32,11 +32,6 @@ std::vector<fs::path> corpus_files(const std::string& kind)
     return files;
 }
 
-std::string quoted(const fs::path& p)
-{
-    return "'" + p.string() + "'";
-}
-
 void expect_clean_failure(const std::string& arguments,
                           const fs::path& input,
                           const fs::path& output)
@@ -59,7 +54,8 @@ TEST(HostileInput, every_bad_surface_gets_a_clear_error)
     const fs::path out = test::temp_dir() / "repaired.obj";
     for (const auto& file : files) {
         SCOPED_TRACE(file.string());
-        expect_clean_failure("-q check " + quoted(file) + " -o " + quoted(out), file, out);
+        expect_clean_failure("-q check " + test::quoted(file) + " -o " + test::quoted(out), file,
+                             out);
     }
 }
 
@@ -69,7 +65,8 @@ TEST(HostileInput, every_bad_skeleton_gets_a_clear_error)
     ASSERT_GE(files.size(), 10u);
     for (const auto& file : files) {
         SCOPED_TRACE(file.string());
-        expect_clean_failure("-q check " + quoted(good_surface) + " " + quoted(file), file, "");
+        expect_clean_failure("-q check " + test::quoted(good_surface) + " " + test::quoted(file),
+                             file, "");
     }
 }
 
@@ -80,22 +77,25 @@ TEST(HostileInput, every_bad_hex_mesh_gets_a_clear_error)
     const fs::path out = test::temp_dir() / "report.json";
     for (const auto& file : files) {
         SCOPED_TRACE(file.string());
-        expect_clean_failure("-q quality " + quoted(file) + " --json " + quoted(out), file, out);
+        expect_clean_failure("-q quality " + test::quoted(file) + " --json " + test::quoted(out),
+                             file, out);
     }
 }
 
 TEST(HostileInput, a_skeleton_that_does_not_fit_its_surface_fails_cleanly)
 {
     // block.skel belongs to another copy of the block (the data README): every node lies
-    // outside block_vhacd.off, and moving them inside leaves overlapping arcs.
+    // outside block_vhacd.off, the first 12 % of its diagonal away.
     const auto surface = test::shared_data("surfaces/block_vhacd.off");
     const auto skeleton = test::shared_data("skeletons/block.skel");
     if (!surface || !skeleton) GTEST_SKIP() << "shared data not found";
     const fs::path out = test::temp_dir() / "misfit.mesh";
-    const auto result = test::run_command(std::string("'") + SKELHEX_CLI + "' -q mesh " + quoted(*surface) +
-                                          " " + quoted(*skeleton) + " -o " + quoted(out) + " 2>&1 >/dev/null");
-    EXPECT_EQ(result.exit_code, 3) << result.output;
+    const auto result = test::run_command(test::quoted(SKELHEX_CLI) + " -q mesh " +
+                                          test::quoted(*surface) + " " + test::quoted(*skeleton) +
+                                          " -o " + test::quoted(out) + " 2>&1 >/dev/null");
+    EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_NE(result.output.find("error: "), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("frame and scale"), std::string::npos) << result.output;
     EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
     EXPECT_FALSE(fs::exists(out));
 }

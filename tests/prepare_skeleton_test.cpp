@@ -787,6 +787,27 @@ TEST(PrepareSkeleton, nodes_outside_a_capsule_move_to_its_axis)
     expect_valid(out, 0, surface);
 }
 
+TEST(PrepareSkeleton, a_skeleton_in_another_frame_is_refused_not_moved_inside)
+{
+    // A skeleton in another frame (SANTA's, the data README) lies far outside: moving its nodes
+    // to the nearest part of the shape would mesh a piece of it and call that a result.
+    const SurfaceIndex surface(capsule(10, 1));
+    Skeleton s = axis_chain(0, 10, 20, 1);
+    for (Vec3& p : s.points) p.y() += 3;  // 2 outside the tube: 16 % of the diagonal
+    try {
+        move_nodes_inside(s, surface);
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("skeleton node 0 at (0, 3, 0)"), std::string::npos) << message;
+        EXPECT_NE(message.find("16."), std::string::npos) << message;
+        EXPECT_NE(message.find("frame and scale"), std::string::npos) << message;
+    }
+    // 0.5 outside (4 % of the diagonal) is still a node to move inside.
+    for (Vec3& p : s.points) p.y() -= 1.5;
+    EXPECT_EQ(move_nodes_inside(s, surface).n_moved, 21);
+}
+
 TEST(PrepareSkeleton, nodes_inside_near_the_surface_are_recentred_and_centred_ones_stay)
 {
     const SurfaceIndex surface(capsule(10, 1));
