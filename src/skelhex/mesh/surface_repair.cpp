@@ -390,6 +390,31 @@ void remove_cut_off_pieces(Mesh& sm, std::vector<std::string>& repairs)
         counted(std::accumulate(sizes.begin() + 1, sizes.end(), 0), "triangle", "triangles") + ")");
 }
 
+/// A closed surface that encloses no volume (two triangles back to back, a flattened box) has
+/// no inside for a skeleton or a hex.
+void check_encloses_volume(const TriMesh& mesh)
+{
+    Vec3 lo = Vec3::Constant(INFINITY);
+    Vec3 hi = Vec3::Constant(-INFINITY);
+    for (const auto& t : mesh.triangles) {
+        for (int v : t) {
+            lo = lo.cwiseMin(mesh.points[v]);
+            hi = hi.cwiseMax(mesh.points[v]);
+        }
+    }
+    const Vec3 centre = 0.5 * (lo + hi);
+    double volume = 0;  // six times, by the divergence theorem
+    for (const auto& t : mesh.triangles) {
+        volume += (mesh.points[t[0]] - centre)
+                      .dot((mesh.points[t[1]] - centre).cross(mesh.points[t[2]] - centre));
+    }
+    const double diagonal = (hi - lo).norm();
+    if (!(std::abs(volume) / 6 > 1e-9 * diagonal * diagonal * diagonal)) {
+        throw InputError("surface encloses no volume (it is flat); the closed surface of a solid "
+                         "is needed");
+    }
+}
+
 }  // namespace
 
 SurfaceDefects inspect_surface(const TriMesh& mesh)
@@ -406,6 +431,7 @@ RepairedSurface repair_surface(const TriMesh& mesh, const SurfaceRepairOptions& 
     const SurfaceDefects& d = result.defects;
     if (is_clean(d)) {
         result.mesh = mesh;
+        check_encloses_volume(result.mesh);
         return result;
     }
     SurfaceDefects outward = d;
@@ -414,6 +440,7 @@ RepairedSurface repair_surface(const TriMesh& mesh, const SurfaceRepairOptions& 
         result.mesh = mesh;
         for (auto& t : result.mesh.triangles) std::swap(t[1], t[2]);
         result.repairs.push_back("surface was oriented inward; reversed");
+        check_encloses_volume(result.mesh);
         return result;
     }
     if (d.n_nonmanifold_edges > options.max_nonmanifold_edges) {
@@ -499,6 +526,7 @@ RepairedSurface repair_surface(const TriMesh& mesh, const SurfaceRepairOptions& 
     result.mesh = to_tri_mesh(sm);
     const SurfaceDefects after = inspect_surface(result.mesh);
     if (!is_clean(after)) throw InputError("surface repair failed: " + describe(after));
+    check_encloses_volume(result.mesh);
     return result;
 }
 

@@ -109,6 +109,7 @@ def main():
     write("only_degenerate.off", "OFF\n4 3 0\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n"
           "3 0 1 2\n3 1 2 3\n3 0 0 1\n")
     write("face_with_two_vertices.obj", obj(CUBE_V, CUBE_F[:-1]) + "f 3 4\n")
+    write("flat.obj", obj([(0, 0, 0), (1, 0, 0), (0, 1, 0)], [(0, 1, 2), (0, 2, 1)]))
 
     expect = {
         "empty.obj": "empty file",
@@ -126,6 +127,7 @@ def main():
         "two_components.obj": "components",
         "only_degenerate.off": "degenerate",
         "face_with_two_vertices.obj": "2 vertices",
+        "flat.obj": "no volume",
     }
     write("EXPECT", "".join("%s\t%s\n" % kv for kv in sorted(expect.items())))
 
