@@ -173,8 +173,8 @@ TEST(QualityReport, two_cubes_sharing_an_edge_have_nonmanifold_boundary)
 nlohmann::json run_hexcheck(const std::filesystem::path& mesh, const std::string& extra = "")
 {
     const auto tool = test::hexcheck();
-    const auto result =
-        test::run_command(test::quoted(*tool) + " " + test::quoted(mesh) + " -q --json - " + extra);
+    const auto result = test::run_command(test::quoted(*tool) + " " + test::quoted(mesh) +
+                                          " -q --json - " + extra);
     EXPECT_NE(result.exit_code, 2) << "hexcheck could not read " << mesh;
     return nlohmann::json::parse(result.output);
 }

@@ -85,7 +85,7 @@ TEST(HostileInput, every_bad_hex_mesh_gets_a_clear_error)
 TEST(HostileInput, a_skeleton_that_does_not_fit_its_surface_fails_cleanly)
 {
     // block.skel belongs to another copy of the block (the data README): every node lies
-    // outside block_vhacd.off, the first 12 % of its diagonal away.
+    // outside block_vhacd.off, node 0 by 12 % of its diagonal.
     const auto surface = test::shared_data("surfaces/block_vhacd.off");
     const auto skeleton = test::shared_data("skeletons/block.skel");
     if (!surface || !skeleton) GTEST_SKIP() << "shared data not found";

@@ -42,16 +42,16 @@ struct MovedInside {
     std::vector<std::string> warnings;
 };
 
-/// Moves every node that is not strictly inside to medial_point_near (the tangent is the local
-/// arc direction; none at junctions). A node more than 5 % of the surface's bbox diagonal
-/// outside throws InputError: the skeleton is in another frame or scale, or of another shape. A node that cannot be moved is dropped when that keeps the
-/// graph connected and simple (an inner arc node whose neighbours are then joined, or a leaf),
-/// with a warning; otherwise throws InputError naming it. With recentre_factor > 0, a node
-/// inside at depth d (distance to the surface) on a chord of half-length h through it and its
-/// closest point, with d < recentre_factor h, moves too when the medial point's radius R has
-/// d < recentre_factor R and the node lies within 1.25 R of that point: published skeletons
-/// have nodes on the surface, whose tiny spheres would make the resampling needlessly dense.
-/// Surviving nodes keep their order.
+/// Moves every node that is not strictly inside to medial_point_near (the tangent is the local arc
+/// direction; none at junctions). A node more than 5 % of the surface's bbox diagonal outside
+/// throws InputError: the skeleton is in another frame or scale, or of another shape. A node that
+/// cannot be moved is dropped when that keeps the graph connected and simple (an inner arc node
+/// whose neighbours are then joined, or a leaf), with a warning; otherwise throws InputError naming
+/// it. With recentre_factor > 0, a node inside at depth d (distance to the surface) on a chord of
+/// half-length h through it and its closest point, with d < recentre_factor h, moves too when the
+/// medial point's radius R has d < recentre_factor R and the node lies within 1.25 R of that point:
+/// published skeletons have nodes on the surface, whose tiny spheres would make the resampling
+/// needlessly dense. Surviving nodes keep their order.
 MovedInside move_nodes_inside(const Skeleton& skeleton,
                               const SurfaceIndex& surface,
                               double recentre_factor = 0);
