@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "commands.h"
 
+#include <algorithm>
+#include <iomanip>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -22,6 +24,7 @@
 #include "skelhex/mesh/surface_repair.h"
 #include "skelhex/pipeline.h"
 #include "skelhex/quality/quality_report.h"
+#include "skelhex/stages/move_nodes_inside.h"
 
 namespace skelhex::cli {
 namespace {
@@ -164,7 +167,17 @@ int run_check(const CheckCommand& command)
     const Skeleton& s = checked.skeleton;
     std::cout << "skeleton: " << s.points.size() << " nodes, " << s.edges.size() << " edges, "
               << skeleton_cycles(s) << " cycles, " << checked.n_missing_radii
-              << " missing radii, " << outside.size() << " nodes outside the surface\n";
+              << " missing radii, " << outside.size() << " nodes outside the surface";
+    if (!outside.empty()) {
+        double farthest = 0;
+        for (const int v : outside) farthest = std::max(farthest, index.distance(s.points[v]));
+        farthest /= index.bbox_diagonal();
+        std::cout << " (up to " << std::fixed << std::setprecision(1) << 100 * farthest
+                  << " % of its bounding-box diagonal"
+                  << (farthest > max_node_outside ? ": too far, mesh would refuse this skeleton" : "")
+                  << ")" << std::defaultfloat;
+    }
+    std::cout << "\n";
     return exit_ok;
 }
 

@@ -100,5 +100,20 @@ TEST(HostileInput, a_skeleton_that_does_not_fit_its_surface_fails_cleanly)
     EXPECT_FALSE(fs::exists(out));
 }
 
+TEST(HostileInput, check_says_how_far_outside_a_skeleton_in_another_frame_lies)
+{
+    // SANTA's skeleton belongs to santa_in_skel_frame.obj, not santa.off (the data README).
+    const auto surface = test::shared_data("surfaces/santa.off");
+    const auto skeleton = test::shared_data("skeletons/santa_edited.skel");
+    if (!surface || !skeleton) GTEST_SKIP() << "shared data not found";
+    const auto result = test::run_command(test::quoted(SKELHEX_CLI) + " -q check " +
+                                          test::quoted(*surface) + " " + test::quoted(*skeleton));
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    EXPECT_NE(result.output.find("28 nodes outside the surface (up to 27.5 % of its bounding-box "
+                                 "diagonal: too far, mesh would refuse this skeleton)"),
+              std::string::npos)
+        << result.output;
+}
+
 }  // namespace
 }  // namespace skelhex

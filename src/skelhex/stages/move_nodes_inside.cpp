@@ -27,10 +27,6 @@ constexpr double plateau_tolerance = 0.005;  ///< relative drop of distance that
 constexpr int n_chords = 8;                  ///< chords of the cross-section, in 8 directions
 constexpr int n_plane_iterations = 4;
 constexpr double recentre_reach = 1.25;  ///< a node moves at most this times its new radius
-/// Farther outside than this (relative to the surface's bbox diagonal) a node is not moved in:
-/// the skeleton is not this surface's. Published skeletons stray at most 1.2 % outside
-/// (ARMADILLO), extracted ones 1.5 % (rockerarm); SANTA's in the other frame 27 %.
-constexpr double max_outside = 0.05;
 
 std::string point_text(const Vec3& p)
 {
@@ -187,14 +183,14 @@ MovedInside move_nodes_inside(const Skeleton& skeleton,
         }
         if (!is_inside) {
             const double outside = surface.distance(s.points[v]) / surface.bbox_diagonal();
-            if (outside > max_outside) {
+            if (outside > max_node_outside) {
                 std::ostringstream message;
                 message.imbue(std::locale::classic());
                 message << "skeleton node " << v << " at " << point_text(s.points[v]) << " lies "
                         << std::fixed << std::setprecision(1) << 100 * outside
                         << " % of the surface's bounding-box diagonal outside the surface (a node "
                            "outside is moved inside when within "
-                        << 100 * max_outside
+                        << 100 * max_node_outside
                         << " %): is the skeleton in the surface's frame and scale?";
                 throw InputError(message.str());
             }

@@ -33,6 +33,12 @@ std::optional<MedialPoint> medial_point_near(const Vec3& p,
                                              const Vec3& tangent,
                                              const SurfaceIndex& surface);
 
+/// Farther outside the surface than this fraction of its bbox diagonal, a node is not moved
+/// inside: the skeleton is in another frame or scale, or of another shape. Published skeletons
+/// stray at most 1.2 % outside (ARMADILLO), extracted ones 1.5 % (rockerarm); SANTA's in the
+/// other frame 27 %.
+inline constexpr double max_node_outside = 0.05;
+
 /// A skeleton with every node strictly inside the surface.
 struct MovedInside {
     Skeleton skeleton;
@@ -43,8 +49,7 @@ struct MovedInside {
 };
 
 /// Moves every node that is not strictly inside to medial_point_near (the tangent is the local arc
-/// direction; none at junctions). A node more than 5 % of the surface's bbox diagonal outside
-/// throws InputError: the skeleton is in another frame or scale, or of another shape. A node that
+/// direction; none at junctions). A node more than max_node_outside outside throws InputError. A node that
 /// cannot be moved is dropped when that keeps the graph connected and simple (an inner arc node
 /// whose neighbours are then joined, or a leaf), with a warning; otherwise throws InputError naming
 /// it. With recentre_factor > 0, a node inside at depth d (distance to the surface) on a chord of
