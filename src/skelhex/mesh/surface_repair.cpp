@@ -219,6 +219,8 @@ TriMesh to_tri_mesh(Mesh& sm)
 struct Analysis {
     SurfaceDefects defects;
     std::vector<int> component_sizes;  ///< in triangles, largest first
+    double volume = 0;                 ///< enclosed, signed (negative when inward)
+    double bbox_diagonal = 0;
 };
 
 Analysis analyse(const TriMesh& mesh)
@@ -359,6 +361,8 @@ Analysis analyse(const TriMesh& mesh)
         if (std::isfinite(v)) volume += v;
     }
     d.is_inward = volume < 0;
+    analysis.volume = volume / 6;
+    analysis.bbox_diagonal = (hi - lo).norm();
     return analysis;
 }
 
@@ -392,24 +396,9 @@ void remove_cut_off_pieces(Mesh& sm, std::vector<std::string>& repairs)
 
 /// A closed surface that encloses no volume (two triangles back to back, a flattened box) has
 /// no inside for a skeleton or a hex.
-void check_encloses_volume(const TriMesh& mesh)
+void check_encloses_volume(const Analysis& a)
 {
-    Vec3 lo = Vec3::Constant(INFINITY);
-    Vec3 hi = Vec3::Constant(-INFINITY);
-    for (const auto& t : mesh.triangles) {
-        for (int v : t) {
-            lo = lo.cwiseMin(mesh.points[v]);
-            hi = hi.cwiseMax(mesh.points[v]);
-        }
-    }
-    const Vec3 centre = 0.5 * (lo + hi);
-    double volume = 0;  // six times, by the divergence theorem
-    for (const auto& t : mesh.triangles) {
-        volume += (mesh.points[t[0]] - centre)
-                      .dot((mesh.points[t[1]] - centre).cross(mesh.points[t[2]] - centre));
-    }
-    const double diagonal = (hi - lo).norm();
-    if (!(std::abs(volume) / 6 > 1e-9 * diagonal * diagonal * diagonal)) {
+    if (!(std::abs(a.volume) > 1e-9 * a.bbox_diagonal * a.bbox_diagonal * a.bbox_diagonal)) {
         throw InputError("surface encloses no volume (it is flat); the closed surface of a solid "
                          "is needed");
     }
@@ -431,7 +420,7 @@ RepairedSurface repair_surface(const TriMesh& mesh, const SurfaceRepairOptions& 
     const SurfaceDefects& d = result.defects;
     if (is_clean(d)) {
         result.mesh = mesh;
-        check_encloses_volume(result.mesh);
+        check_encloses_volume(analysis);
         return result;
     }
     SurfaceDefects outward = d;
@@ -440,7 +429,7 @@ RepairedSurface repair_surface(const TriMesh& mesh, const SurfaceRepairOptions& 
         result.mesh = mesh;
         for (auto& t : result.mesh.triangles) std::swap(t[1], t[2]);
         result.repairs.push_back("surface was oriented inward; reversed");
-        check_encloses_volume(result.mesh);
+        check_encloses_volume(analysis);
         return result;
     }
     if (d.n_nonmanifold_edges > options.max_nonmanifold_edges) {
@@ -524,9 +513,10 @@ RepairedSurface repair_surface(const TriMesh& mesh, const SurfaceRepairOptions& 
     }
 
     result.mesh = to_tri_mesh(sm);
-    const SurfaceDefects after = inspect_surface(result.mesh);
-    if (!is_clean(after)) throw InputError("surface repair failed: " + describe(after));
-    check_encloses_volume(result.mesh);
+    const Analysis after = analyse(result.mesh);
+    if (!is_clean(after.defects))
+        throw InputError("surface repair failed: " + describe(after.defects));
+    check_encloses_volume(after);
     return result;
 }
 
