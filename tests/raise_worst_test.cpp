@@ -153,6 +153,40 @@ TEST(RaiseWorst, surface_points_slide_on_the_surface_and_help)
     }
 }
 
+TEST(RaiseWorst, the_anchor_keeps_surface_points_near_where_they_were)
+{
+    // As above, the top face slid out of shape: its points slide back less far with the anchor
+    // than without it, and still raise the minimum.
+    HexMesh mesh = test::hex_grid(3, 3, 2);
+    const SurfaceAttraction plane = top_plane(mesh, 2);
+    std::vector<bool> locked = boundary_points(mesh);
+    for (size_t v = 0; v < mesh.points.size(); ++v) {
+        if (!plane.on_surface[v]) continue;
+        locked[v] = false;
+        const Vec3 p = mesh.points[v];
+        if (p.x() > 0 && p.x() < 3 && p.y() > 0 && p.y() < 3) mesh.points[v] += Vec3(0.4, 0.3, 0);
+    }
+    RaiseWorstOptions free;
+    free.surface_band = 0;
+    free.surface_anchor = 0;
+    RaiseWorstOptions anchored = free;
+    anchored.surface_anchor = 0.3;
+    const RaiseWorstResult loose = raise_worst(mesh, locked, plane, free);
+    const RaiseWorstResult held = raise_worst(mesh, locked, plane, anchored);
+    auto farthest = [&](const HexMesh& moved) {
+        double d = 0;
+        for (size_t v = 0; v < mesh.points.size(); ++v) {
+            if (plane.on_surface[v]) d = std::max(d, (moved.points[v] - mesh.points[v]).norm());
+        }
+        return d;
+    };
+    std::printf("[ stats    ] min SJ %.3f: free %.3f (moved up to %.3f), anchored %.3f (%.3f)\n",
+                min_sj(mesh), min_sj(loose.mesh), farthest(loose.mesh), min_sj(held.mesh),
+                farthest(held.mesh));
+    EXPECT_LT(farthest(held.mesh), 0.8 * farthest(loose.mesh));
+    EXPECT_GT(min_sj(held.mesh), min_sj(mesh) + 0.05);
+}
+
 TEST(RaiseWorst, surface_points_of_the_worst_hexes_may_leave_the_surface_a_little)
 {
     // The top face of a grid on a small sphere: the hexes under it are bent. Its points moving

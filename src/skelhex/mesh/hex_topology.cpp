@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <unordered_map>
 
@@ -298,6 +299,21 @@ std::vector<double> mean_edge_lengths(const HexMesh& mesh)
     }
     for (size_t v = 0; v < sum.size(); ++v) sum[v] = count[v] > 0 ? sum[v] / count[v] : 1;
     return sum;
+}
+
+std::vector<double> shortest_edge_lengths(const HexMesh& mesh)
+{
+    std::vector<double> shortest(mesh.points.size(), std::numeric_limits<double>::infinity());
+    for (const auto& hex : mesh.hexes) {
+        for (const auto& [a, b] : hex_edges) {
+            const double length = (mesh.points[hex[a]] - mesh.points[hex[b]]).norm();
+            for (int v : {hex[a], hex[b]}) shortest[v] = std::min(shortest[v], length);
+        }
+    }
+    for (double& length : shortest) {
+        if (length == std::numeric_limits<double>::infinity()) length = 1;
+    }
+    return shortest;
 }
 
 }  // namespace skelhex

@@ -83,6 +83,9 @@ std::vector<bool> grow_by_rings(const HexMesh& mesh, std::vector<bool> points, i
 /// Per point, the mean length of the hex edges at it (1 for a point of no hex).
 std::vector<double> mean_edge_lengths(const HexMesh& mesh);
 
+/// Per point, the length of the shortest hex edge at it (1 for a point of no hex).
+std::vector<double> shortest_edge_lengths(const HexMesh& mesh);
+
 /// The boundary as triangles: every quad split into 4 around its centre, as hexcheck does.
 TriMesh boundary_triangles(const HexMesh& mesh, const std::vector<BoundaryQuad>& boundary);
 

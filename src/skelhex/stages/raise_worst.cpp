@@ -22,12 +22,16 @@ namespace skelhex {
 namespace {
 
 /// A point that moves: from `start`, along the columns of `basis` (3 in space, 2 on the
-/// tangent plane of a surface), with its coordinates from `offset` in the variables.
+/// tangent plane of a surface), with its coordinates from `offset` in the variables, in units of
+/// `unit`, the shortest edge at the point: a thin pillow hex beside large ones would otherwise
+/// leave L-BFGS badly conditioned, and stalled at its iteration cap.
 struct Mover {
     int point;
     Vec3 start;
     Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, 3> basis;
     int offset;
+    double unit = 1;
+    double anchor = 0;  ///< weight of |p - start|²
     // A surface point that moves in space: a penalty keeps it from going farther than `off`
     // from the tangent plane at its foot.
     bool in_band = false;
@@ -35,8 +39,7 @@ struct Mover {
     double off = 0;
 };
 
-/// The energy of raise_worst as a function of the movers' coordinates, in units of the mean
-/// edge length of the hexes it measures.
+/// The energy of raise_worst as a function of the movers' coordinates.
 class Energy {
 public:
     Energy(const HexMesh& mesh,
@@ -67,7 +70,7 @@ public:
                     edges_.push_back({b, a, least});
             }
         }
-        if (sum > 0) unit_ = sum / (12.0 * static_cast<double>(hexes.size()));
+        if (sum > 0) band_unit_ = sum / (12.0 * static_cast<double>(hexes.size()));
         std::sort(edges_.begin(), edges_.end(), [](const Edge& e, const Edge& f) {
             return e.a < f.a || (e.a == f.a && e.b < f.b);
         });
@@ -83,7 +86,7 @@ public:
     const std::vector<Vec3>& place(const Eigen::VectorXd& x)
     {
         for (const Mover& m : movers_) {
-            points_[m.point] = m.start + unit_ * m.basis * x.segment(m.offset, m.basis.cols());
+            points_[m.point] = m.start + m.unit * m.basis * x.segment(m.offset, m.basis.cols());
         }
         return points_;
     }
@@ -147,11 +150,17 @@ public:
         for (const Mover& r : movers_) {
             if (!r.in_band) continue;
             const double d = (points_[r.point] - r.foot).dot(r.normal);
-            const double excess = (std::abs(d) - r.off) / unit_;
+            const double excess = (std::abs(d) - r.off) / band_unit_;
             if (!(excess > 0)) continue;
             energy += band_weight * excess * excess;
             add_gradient(grad, r.point,
-                         2 * band_weight * excess / unit_ * (d > 0 ? 1.0 : -1.0) * r.normal);
+                         2 * band_weight * excess / band_unit_ * (d > 0 ? 1.0 : -1.0) * r.normal);
+        }
+        // A surface point is held near where the round found it.
+        for (const Mover& r : movers_) {
+            const Vec3 d = points_[r.point] - r.start;
+            energy += r.anchor * d.squaredNorm();
+            add_gradient(grad, r.point, 2 * r.anchor * d);
         }
         if (std::isfinite(energy) && energy < lowest_energy) {
             lowest_energy = energy;
@@ -219,7 +228,7 @@ private:
         const int k = slot_[v];
         if (k < 0) return;
         const Mover& mover = movers_[k];
-        grad.segment(mover.offset, mover.basis.cols()) += unit_ * mover.basis.transpose() * g;
+        grad.segment(mover.offset, mover.basis.cols()) += mover.unit * mover.basis.transpose() * g;
     }
 
     const HexMesh& mesh_;
@@ -229,7 +238,7 @@ private:
     std::vector<int> slot_;  ///< per point, its index in movers_ or -1
     std::vector<Vec3> points_;
     int n_variables_ = 0;
-    double unit_ = 1;
+    double band_unit_ = 1;  ///< the mean edge length of the hexes measured
     std::vector<double> value_;                   ///< per hex, its 9 frames' scaled Jacobians
     std::vector<std::array<Vec3, 3>> edge_grad_;  ///< per frame, ∂s/∂ of its 3 edges
     std::vector<double> weight_;                  ///< per frame, ∂(-energy)/∂s
@@ -324,7 +333,9 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
     result.stats.mean_sj_before = result.stats.mean_sj_after = mean(sj);
     if (sj.empty()) return result;
     const PointCorners corners_at = point_corners(mesh.hexes, n_points);
-    std::vector<double> band_width = mean_edge_lengths(mesh), edge_floor = band_width;
+    const std::vector<double> mean_edge = mean_edge_lengths(mesh);
+    const std::vector<double> shortest_edge = shortest_edge_lengths(mesh);
+    std::vector<double> band_width = mean_edge, edge_floor = mean_edge;
     for (double& w : band_width) w *= options.surface_band;
     for (double& w : edge_floor) w *= options.min_edge;
     const size_t n_hexes = sj.size();
@@ -352,6 +363,9 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
             const double band = banded.empty() || !banded[v] ? 0 : band_width[v];
             const Vec3& at = result.mesh.points[v];
             if (auto m = make_mover(static_cast<int>(v), at, n_variables, band)) {
+                m->unit = shortest_edge[v] > 0 ? shortest_edge[v] : mean_edge[v];
+                if (make_mover.on_surface(v))
+                    m->anchor = options.surface_anchor / (mean_edge[v] * mean_edge[v]);
                 n_variables += static_cast<int>(m->basis.cols());
                 movers.push_back(std::move(*m));
             }

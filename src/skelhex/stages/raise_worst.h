@@ -24,6 +24,9 @@ struct RaiseWorstOptions {
     double min_edge = 0.1;  ///< a penalty keeps every edge above this fraction of the mean edge
                             ///< length at its ends in the input mesh (or, already shorter, from
                             ///< shortening), and above half its length at the start of a round
+    double surface_anchor = 0.03;  ///< weight of the squared distance a surface point moves in a
+                                   ///< round, in units of its mean edge length: the fit to the
+                                   ///< surface is not traded for scaled Jacobian (0: no such term)
 };
 
 struct RaiseWorstStats {
@@ -49,7 +52,8 @@ struct RaiseWorstResult {
 /// `surface.on_surface` move on the tangent plane at their foot on the surface, then back onto
 /// it; those of the worst hexes and of the ring around them move in space instead, kept by a
 /// penalty within `surface_band` of that plane, and so do those the untangling left off the
-/// surface (released), within their distance to it. A round is kept only if it does not lower
+/// surface (released), within their distance to it; `surface_anchor` holds every surface point
+/// near where the round found it. A round is kept only if it does not lower
 /// the minimum over the hexes it moves and raises min + mean_weight * mean, so the minimum of
 /// the mesh never falls.
 /// \param is_locked one per point; locked points do not move.
