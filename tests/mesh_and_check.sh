@@ -12,10 +12,11 @@ name=$(basename "${surface%.*}")
 "$skelhex" mesh "$surface" $skeleton -o "$out/$name.mesh" --stats "$out/$name.json" || exit 1
 "$hexcheck" "$out/$name.mesh" --surface "$surface" --min-sj 0 --json "$out/$name.hexcheck.json" || exit 1
 # The scaled Jacobian does not see a near-collapsed edge: bound the longest over the shortest
-# edge of every hex (before the edge floors of untangling and optimisation, ARMADILLO had 1252).
+# edge of every hex (before the edge floors of untangling and optimisation, ARMADILLO had 1252;
+# before the optimisation pushed the edges below their floor back up, tree3 had 69).
 /usr/bin/python3 - "$out/$name.json" <<'EOF_PY'
 import json, sys
 ratio = json.load(open(sys.argv[1]))["edges"]["max_edge_ratio"]
 print(f"largest edge ratio in a hex: {ratio:.1f}")
-sys.exit(0 if ratio < 100 else 1)
+sys.exit(0 if ratio < 50 else 1)
 EOF_PY

@@ -62,8 +62,9 @@ public:
                 const int a = mesh.hexes[h][e[0]], b = mesh.hexes[h][e[1]];
                 const double length = (mesh.points[a] - mesh.points[b]).norm();
                 sum += length;
-                const double lowest = 0.5 * (edge_floor[a] + edge_floor[b]);
-                const double least = std::max(min_length_ratio * length, std::min(length, lowest));
+                // An edge already below its floor is pushed back up to it.
+                const double least =
+                    std::max(min_length_ratio * length, 0.5 * (edge_floor[a] + edge_floor[b]));
                 if (a < b)
                     edges_.push_back({a, b, least});
                 else

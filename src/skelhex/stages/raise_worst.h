@@ -22,8 +22,8 @@ struct RaiseWorstOptions {
                                 ///< them near it), as a fraction of their mean edge length
                                 ///< (0: they stay on it)
     double min_edge = 0.1;  ///< a penalty keeps every edge above this fraction of the mean edge
-                            ///< length at its ends in the input mesh (or, already shorter, from
-                            ///< shortening), and above half its length at the start of a round
+                            ///< length at its ends in the input mesh (pushing one already shorter
+                            ///< up to it), and above half its length at the start of a round
     double surface_anchor = 0.03;  ///< weight of the squared distance a surface point moves in a
                                    ///< round, in units of its mean edge length: the fit to the
                                    ///< surface is not traded for scaled Jacobian (0: no such term)
