@@ -8,6 +8,7 @@ add_executable(skelhex_tests
   fixtures.cpp
   grade_structure_test.cpp
   hex_mesh_io_test.cpp
+  hex_topology_test.cpp
   hex_quality_test.cpp
   hostile_input_test.cpp
   skeleton_io_test.cpp
