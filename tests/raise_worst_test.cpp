@@ -65,6 +65,28 @@ SurfaceAttraction top_plane(const HexMesh& mesh, double height)
     return surface;
 }
 
+/// A 3 x 3 x 2 grid whose top face (on the plane z = 2, free to slide on it) has its inner
+/// points slid out of shape along the plane; the rest of the boundary is locked.
+struct SlidTopFace {
+    HexMesh mesh;
+    SurfaceAttraction plane;
+    std::vector<bool> locked;
+};
+
+SlidTopFace slid_top_face()
+{
+    SlidTopFace s{test::hex_grid(3, 3, 2), {}, {}};
+    s.plane = top_plane(s.mesh, 2);
+    s.locked = boundary_points(s.mesh);
+    for (size_t v = 0; v < s.mesh.points.size(); ++v) {
+        if (!s.plane.on_surface[v]) continue;
+        s.locked[v] = false;
+        const Vec3 p = s.mesh.points[v];
+        if (p.x() > 0 && p.x() < 3 && p.y() > 0 && p.y() < 3) s.mesh.points[v] += Vec3(0.4, 0.3, 0);
+    }
+    return s;
+}
+
 TEST(RaiseWorst, one_displaced_interior_point_goes_back_near_the_grid)
 {
     HexMesh mesh = test::hex_grid(3, 3, 3);
@@ -122,15 +144,10 @@ TEST(RaiseWorst, surface_points_slide_on_the_surface_and_help)
 {
     // The top face of a grid slid out of shape along its plane: with the top points held the
     // interior cannot fix it; sliding on the plane can.
-    HexMesh mesh = test::hex_grid(3, 3, 2);
-    const SurfaceAttraction plane = top_plane(mesh, 2);
-    std::vector<bool> locked = boundary_points(mesh);
-    for (size_t v = 0; v < mesh.points.size(); ++v) {
-        if (!plane.on_surface[v]) continue;
-        locked[v] = false;
-        const Vec3 p = mesh.points[v];
-        if (p.x() > 0 && p.x() < 3 && p.y() > 0 && p.y() < 3) mesh.points[v] += Vec3(0.4, 0.3, 0);
-    }
+    const SlidTopFace slid = slid_top_face();
+    const HexMesh& mesh = slid.mesh;
+    const SurfaceAttraction& plane = slid.plane;
+    const std::vector<bool>& locked = slid.locked;
     std::vector<bool> top_held = locked;
     for (size_t v = 0; v < mesh.points.size(); ++v)
         top_held[v] = top_held[v] || plane.on_surface[v];
@@ -157,15 +174,10 @@ TEST(RaiseWorst, the_anchor_keeps_surface_points_near_where_they_were)
 {
     // As above, the top face slid out of shape: its points slide back less far with the anchor
     // than without it, and still raise the minimum.
-    HexMesh mesh = test::hex_grid(3, 3, 2);
-    const SurfaceAttraction plane = top_plane(mesh, 2);
-    std::vector<bool> locked = boundary_points(mesh);
-    for (size_t v = 0; v < mesh.points.size(); ++v) {
-        if (!plane.on_surface[v]) continue;
-        locked[v] = false;
-        const Vec3 p = mesh.points[v];
-        if (p.x() > 0 && p.x() < 3 && p.y() > 0 && p.y() < 3) mesh.points[v] += Vec3(0.4, 0.3, 0);
-    }
+    const SlidTopFace slid = slid_top_face();
+    const HexMesh& mesh = slid.mesh;
+    const SurfaceAttraction& plane = slid.plane;
+    const std::vector<bool>& locked = slid.locked;
     RaiseWorstOptions free;
     free.surface_band = 0;
     free.surface_anchor = 0;
