@@ -254,6 +254,23 @@ TEST(Untangle, jittered_grid_with_locked_boundary_becomes_valid)
     EXPECT_DOUBLE_EQ(r.stats.min_sj_after, min_sj(r.mesh));
 }
 
+// The corner hex is inverted by its locked points alone, so the ε iterations go on after the
+// first: from then on only the points near it move, and the rest of the grid stays valid.
+TEST(Untangle, a_hex_inverted_by_locked_points_leaves_the_rest_valid)
+{
+    HexMesh mesh = interior_jittered(8, 0.6, 11);
+    mesh.points[0] = Vec3::Constant(1.5);  // the grid's corner point, inside its hex
+    const UntangleResult r =
+        untangle(mesh, boundary_points(mesh), std::vector<double>(mesh.points.size(), 1.0));
+    report("8^3 jitter 0.6, corner hex inverted", r.stats);
+    EXPECT_GT(r.stats.n_inverted_before, 1);
+    EXPECT_GT(r.stats.n_outer_iterations, 1);
+    EXPECT_EQ(r.stats.n_inverted_after, 1);
+    const std::vector<double> sj = scaled_jacobians(r.mesh);
+    EXPECT_LE(sj[0], 0);
+    EXPECT_GT(*std::min_element(sj.begin() + 1, sj.end()), 0.5);
+}
+
 TEST(Untangle, strongly_jittered_larger_grid_becomes_valid)
 {
     const HexMesh mesh = interior_jittered(14, 0.7, 5);

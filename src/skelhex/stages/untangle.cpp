@@ -3,7 +3,6 @@
 #include "skelhex/stages/untangle.h"
 
 #include <algorithm>
-#include <numeric>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -12,6 +11,8 @@
 #include <exception>
 #include <functional>
 #include <limits>
+#include <numeric>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -33,6 +34,10 @@ constexpr double tiny_epsilon = 1e-10;
 
 /// Relative energy change under which an outer iteration counts as converged (DESIGN §8.2).
 constexpr double energy_converged_rel = 1e-5;
+
+/// Rings of hexes around the hexes that need it (inverted ones, released points) that may move
+/// once the rest of the mesh is optimised.
+constexpr int active_rings = 3;
 
 /// Point v of a flat coordinate array (3 per point).
 inline Eigen::Map<Vec3> point_at(std::vector<double>& pos, size_t v)
@@ -270,6 +275,41 @@ void set_sizes(Problem& problem, const std::vector<double>& target_size, double 
         }
         problem.inv_h[9 * h + 8] = scale / (4 * (sum / 8));
     }
+}
+
+/// The part of `full` that changes when only the points flagged in `active` move: the hexes
+/// with an active corner (and their sizes), the surface terms of active points, and the active
+/// ones of `free_points`.
+struct ActivePart {
+    Problem problem;
+    std::vector<int> free_points;
+};
+
+ActivePart restrict_to(const Problem& full, const std::vector<int>& free_points,
+                       const std::vector<bool>& active)
+{
+    ActivePart part;
+    Problem& p = part.problem;
+    p.theta = full.theta;
+    p.use_centre_frame = full.use_centre_frame;
+    for (size_t h = 0; h < full.hexes.size(); ++h) {
+        const auto& hex = full.hexes[h];
+        if (std::none_of(hex.begin(), hex.end(), [&](int v) { return active[v]; })) continue;
+        p.hexes.push_back(hex);
+        p.inv_h.insert(p.inv_h.end(), full.inv_h.begin() + 9 * h, full.inv_h.begin() + 9 * h + 9);
+    }
+    for (size_t k = 0; k < full.surface_points.size(); ++k) {
+        if (!active[full.surface_points[k]]) continue;
+        p.surface_points.push_back(full.surface_points[k]);
+        p.surface_target.push_back(full.surface_target[k]);
+        p.surface_normal.push_back(full.surface_normal[k]);
+        p.surface_weight_normal.push_back(full.surface_weight_normal[k]);
+        p.surface_weight_tangent.push_back(full.surface_weight_tangent[k]);
+    }
+    for (int v : free_points) {
+        if (active[v]) part.free_points.push_back(v);
+    }
+    return part;
 }
 
 void check_input(const HexMesh& mesh,
@@ -809,6 +849,7 @@ public:
 private:
     void refresh_surface();
     void minimise(Objective& objective, Eigen::VectorXd& x);
+    std::vector<bool> near_inverted(const std::vector<double>& sj) const;
 
     const HexMesh& mesh_;
     const std::vector<bool>& is_locked_;
@@ -849,6 +890,18 @@ void Untangler::refresh_surface()
         problem_.surface_normal[k] =
             length > 0 && std::isfinite(length) ? Vec3(n / length) : Vec3::Zero();
     }
+}
+
+/// The points of the hexes of problem_ with sj <= 0 and of the hexes within active_rings rings
+/// of them.
+std::vector<bool> Untangler::near_inverted(const std::vector<double>& sj) const
+{
+    std::vector<bool> near(mesh_.points.size(), false);
+    for (size_t h = 0; h < sj.size(); ++h) {
+        if (sj[h] > 0) continue;
+        for (int v : problem_.hexes[h]) near[v] = true;
+    }
+    return grow_by_rings(mesh_, std::move(near), active_rings);
 }
 
 void Untangler::minimise(Objective& objective, Eigen::VectorXd& x)
@@ -955,16 +1008,34 @@ UntangleResult Untangler::run()
         std::vector<int> n_inverted_after;  // per outer iteration
         int fewest_inverted = std::numeric_limits<int>::max();  // after an iteration (at large ε
         int fewest_at = 0;                                       // the count may rise at first)
+        double eps_prev = eps;
         for (int it = 0; it < n_outer; ++it) {
             if (current.n_inverted == 0 && current.min > options_.min_sj_target) break;
             if (has_surface && it > 0) refresh_surface();
-            objective.eps = eps;
-            objective.stop_when_valid = true;
-            objective.check_sj = options_.min_sj_target > 0 || !options_.use_centre_frame;
-            objective.min_sj_target = options_.min_sj_target;
-            minimise(objective, x);
-            objective.stop_when_valid = false;
-            const double e = problem_.evaluate<false>(pos_.data(), eps, nullptr, min_det);
+            // The first iteration leaves few hexes inverted, scattered: from then on only the
+            // points near them move, at a fraction of the cost.
+            std::optional<ActivePart> part;
+            if (it > 0) part = restrict_to(problem_, free_points_, near_inverted(sj));
+            const Problem& problem = part ? part->problem : problem_;
+            Objective part_objective(problem, pos_, part ? part->free_points : free_points_);
+            Objective& active = part ? part_objective : objective;
+            Eigen::VectorXd part_x;
+            Eigen::VectorXd& y = part ? part_x : x;
+            if (part) {
+                part_objective.gather(part_x);
+                e_prev = problem.evaluate<false>(pos_.data(), eps_prev, nullptr, min_det);
+            }
+            active.eps = eps;
+            active.stop_when_valid = true;
+            active.check_sj = options_.min_sj_target > 0 || !options_.use_centre_frame;
+            active.min_sj_target = options_.min_sj_target;
+            minimise(active, y);
+            active.stop_when_valid = false;
+            if (part) {
+                objective.n_evaluations += part_objective.n_evaluations;
+                objective.gather(x);
+            }
+            const double e = problem.evaluate<false>(pos_.data(), eps, nullptr, min_det);
             ++stats_.n_outer_iterations;
             sj = hex_sjs(problem_.hexes, pos_);
             current = summarise(sj);
@@ -984,6 +1055,7 @@ UntangleResult Untangler::run()
             const double sigma = std::max(1 - e / e_prev, 0.1);
             const double root = std::sqrt(eps * eps + min_det * min_det);
             const double mu = (1 - sigma) * chi(min_det, eps * eps, root);
+            eps_prev = eps;
             eps = min_det < mu ? std::max(2 * std::sqrt(mu * (mu - min_det)), tiny_epsilon)
                                : tiny_epsilon;
             e_prev = e;
@@ -1092,10 +1164,6 @@ UntangleOptions without_stall_stop(UntangleOptions options)
 
 /// Rings of hexes around the inverted ones whose surface points the first release frees.
 constexpr int release_rings = 2;
-
-/// Rings of hexes around the released points that a later run may move; the rest of the mesh,
-/// optimised by the first run, stays put.
-constexpr int active_rings = 3;
 
 }  // namespace
 
