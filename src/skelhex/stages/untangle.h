@@ -51,7 +51,7 @@ struct UntangleOptions {
                                      ///< coordinate, in units of 1/h) falls below this,
     double energy_tol = 1e-5;        ///< or when the energy fell by less than this fraction per
                                      ///< iteration over the last 10 iterations
-    int smooth_iterations = 2;       ///< outer iterations at ε = 1e-10 after untangling
+    int smooth_iterations = 1;       ///< outer iterations at ε = 1e-10 after untangling
     int polish_all_sweeps = 2;       ///< sweeps of the local max-min scaled Jacobian vertex update
                                      ///< over every hex, then
     int polish_mean_sweeps = 10;     ///< sweeps over every hex of a local update that raises the
