@@ -194,6 +194,32 @@ TEST(TriangleBvh, matches_brute_force_on_a_sphere)
     expect_matches_brute_force(sphere, queries, 1.0);
 }
 
+// A hint (any triangle, near the answer or not, or an id no triangle has) speeds a query up
+// without changing its answer, bit for bit, even where several triangles are at the same
+// distance (queries at shared corners and on shared edges of the sphere).
+TEST(TriangleBvh, a_hint_does_not_change_the_answer)
+{
+    std::mt19937_64 random(11);
+    const std::vector<BvhTriangle> sphere = triangles_of(test::octahedron_sphere(3));
+    const TriangleBvh bvh(sphere);
+    const int n = static_cast<int>(sphere.size());
+    const std::vector<Vec3> queries = queries_around(sphere, -1.5, 1.5, random);
+    int n_hinted_elsewhere = 0;
+    for (size_t i = 0; i < queries.size(); ++i) {
+        const BvhHit plain = bvh.closest(queries[i]);
+        const int near = plain.id;
+        const int elsewhere = static_cast<int>(random() % n);
+        n_hinted_elsewhere += elsewhere != near;
+        for (int hint : {near, elsewhere, n, no_index}) {
+            const BvhHit hinted = bvh.closest(queries[i], hint);
+            ASSERT_EQ(hinted.id, plain.id) << "query " << i << ", hint " << hint;
+            ASSERT_EQ(hinted.squared_distance, plain.squared_distance);
+            ASSERT_EQ(hinted.point, plain.point);
+        }
+    }
+    EXPECT_GT(n_hinted_elsewhere, 1000);
+}
+
 TEST(TriangleBvh, is_deterministic_and_safe_for_concurrent_queries)
 {
     std::mt19937_64 random(5);

@@ -112,7 +112,14 @@ std::vector<double> distances(const std::vector<Vec3>& points, const SurfaceInde
     const std::vector<int> order = spatial_order(points);
     std::vector<double> d(points.size());
     parallel_for(order.size(), [&](std::size_t begin, std::size_t end) {
-        for (std::size_t i = begin; i < end; ++i) d[order[i]] = surface.distance(points[order[i]]);
+        // Consecutive points are close: each query starts from the previous one's triangle.
+        int hint = no_index;
+        for (std::size_t i = begin; i < end; ++i) {
+            const Vec3& p = points[order[i]];
+            const SurfacePoint q = surface.closest_point(p, hint);
+            d[order[i]] = (q.point - p).norm();
+            hint = q.triangle;
+        }
     });
     return d;
 }

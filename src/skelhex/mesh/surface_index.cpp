@@ -102,9 +102,9 @@ SurfaceIndex::~SurfaceIndex() = default;
 SurfaceIndex::SurfaceIndex(SurfaceIndex&&) noexcept = default;
 SurfaceIndex& SurfaceIndex::operator=(SurfaceIndex&&) noexcept = default;
 
-SurfacePoint SurfaceIndex::closest_point(const Vec3& p) const
+SurfacePoint SurfaceIndex::closest_point(const Vec3& p, int hint) const
 {
-    const BvhHit hit = impl_->bvh.closest(p);
+    const BvhHit hit = impl_->bvh.closest(p, hint);
     return {hit.point, hit.id};
 }
 

@@ -26,8 +26,9 @@ public:
     SurfaceIndex(SurfaceIndex&&) noexcept;
     SurfaceIndex& operator=(SurfaceIndex&&) noexcept;
 
-    /// The closest point of the surface to p.
-    SurfacePoint closest_point(const Vec3& p) const;
+    /// The closest point of the surface to p. `hint`: a triangle likely near the answer, which
+    /// makes the query faster and does not change its answer (see TriangleBvh::closest).
+    SurfacePoint closest_point(const Vec3& p, int hint = no_index) const;
 
     /// Distance from p to the surface.
     double distance(const Vec3& p) const;

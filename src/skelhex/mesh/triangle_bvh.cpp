@@ -130,12 +130,26 @@ TriangleBvh::TriangleBvh(std::vector<BvhTriangle> triangles) : triangles_(std::m
         todo.push_back({left + 1, mid, r.end});
         todo.push_back({left, r.begin, mid});
     }
+    for (int i = 0; i < n; ++i) {
+        const int id = triangles_[i].id;
+        if (id < 0) continue;
+        if (static_cast<size_t>(id) >= slot_of_id_.size()) slot_of_id_.resize(id + 1, no_index);
+        slot_of_id_[id] = i;
+    }
 }
 
-BvhHit TriangleBvh::closest(const Vec3& p) const
+BvhHit TriangleBvh::closest(const Vec3& p, int hint) const
 {
     BvhHit best;
     if (nodes_.empty()) return best;
+    // The hint's distance bounds the answer's: boxes beyond it are skipped. The margin, far
+    // above rounding, keeps every box that could hold a triangle at the answer's distance, so
+    // the same triangle wins as without the hint.
+    double bound = INFINITY;
+    if (hint >= 0 && static_cast<size_t>(hint) < slot_of_id_.size() && slot_of_id_[hint] >= 0) {
+        const auto& [a, b, c] = triangles_[slot_of_id_[hint]].corners;
+        bound = (1 + 1e-9) * (closest_on_triangle(p, a, b, c) - p).squaredNorm() + 1e-300;
+    }
     // Nodes still to visit with the squared distance from p to their box. Each level of the
     // tree leaves at most one node behind, so 64 entries are plenty.
     std::array<std::pair<int, double>, 64> stack;
@@ -143,7 +157,7 @@ BvhHit TriangleBvh::closest(const Vec3& p) const
     stack[top++] = {0, squared_distance_to_box(p, nodes_[0].lo, nodes_[0].hi)};
     while (top > 0) {
         const auto [index, box_distance] = stack[--top];
-        if (box_distance >= best.squared_distance) continue;
+        if (box_distance >= best.squared_distance || box_distance > bound) continue;
         const Node& node = nodes_[index];
         if (node.count > 0) {
             for (int i = node.first; i < node.first + node.count; ++i) {
@@ -163,7 +177,8 @@ BvhHit TriangleBvh::closest(const Vec3& p) const
             std::swap(near_distance, far_distance);
         }
         // The nearer child goes on top, so it is visited first and tightens the bound early.
-        if (far_distance < best.squared_distance) stack[top++] = {far, far_distance};
+        if (far_distance < best.squared_distance && far_distance <= bound)
+            stack[top++] = {far, far_distance};
         stack[top++] = {near, near_distance};
     }
     return best;

@@ -34,7 +34,9 @@ public:
     explicit TriangleBvh(std::vector<BvhTriangle> triangles);
 
     /// The closest point to p of all the triangles; the default hit when there is none.
-    BvhHit closest(const Vec3& p) const;
+    /// `hint`, the id of a triangle likely near the answer (say, the previous answer of a nearby
+    /// query), only bounds the search: the answer is the same, bit for bit, but comes sooner.
+    BvhHit closest(const Vec3& p, int hint = no_index) const;
 
 private:
     /// Inner nodes have `count` 0 and children `first` and `first + 1`; leaves hold the
@@ -48,6 +50,7 @@ private:
 
     std::vector<Node> nodes_;
     std::vector<BvhTriangle> triangles_;  ///< in leaf order
+    std::vector<int> slot_of_id_;         ///< per id, its index in triangles_ (or no_index)
 };
 
 }  // namespace skelhex

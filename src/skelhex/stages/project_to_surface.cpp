@@ -50,7 +50,8 @@ public:
     Projector(const HexMesh& mesh, const TriMesh& surface, const SurfaceIndex& index,
               const ProjectionOptions& options)
         : index_(index), options_(options), samples_(triangle_samples(surface)),
-          neighbours_(mesh.points.size())
+          neighbours_(mesh.points.size()), surface_triangle_(mesh.points.size(), no_index),
+          boundary_triangle_(samples_.size(), no_index)
     {
         for (const BoundaryQuad& quad : build_topology(mesh).boundary) {
             const auto& c = quad.corners;
@@ -84,8 +85,9 @@ public:
         for_each_point([&](std::size_t i) {
             const int v = points_[i];
             if (const auto h = ray_hit(x[v], origin[v])) {
-                hit[v] = *h;
-                reach[v] = (*h - origin[v]).norm();
+                hit[v] = h->point;
+                reach[v] = (h->point - origin[v]).norm();
+                surface_triangle_[v] = h->triangle;
             }
         });
         std::vector<char> replaced(points_.size(), 0);
@@ -109,7 +111,9 @@ public:
             const Vec3 dir = (x[v] - origin[v]).normalized();
             const Vec3 guess = expected == no_hit || !dir.allFinite() ? x[v]
                                                                       : origin[v] + expected * dir;
-            hit[v] = index_.closest_point(guess).point;
+            const SurfacePoint foot = index_.closest_point(guess);
+            hit[v] = foot.point;
+            surface_triangle_[v] = foot.triangle;
         });
         for (int v : points_) x[v] = hit[v];
         return static_cast<int>(std::count(replaced.begin(), replaced.end(), 1));
@@ -126,11 +130,13 @@ public:
             Vec3 mean = Vec3::Zero();
             for (int w : neighbours_[v]) mean += x[w];
             mean /= static_cast<double>(neighbours_[v].size());
-            const SurfacePoint foot = index_.closest_point(x[v]);
+            const SurfacePoint foot = index_.closest_point(x[v], surface_triangle_[v]);
             const Vec3 normal = index_.triangle_normal(foot.triangle);
             Vec3 move = options_.relax_step * (mean - x[v]);
             move -= move.dot(normal) * normal;
-            moved[v] = index_.closest_point(x[v] + move).point;
+            const SurfacePoint to = index_.closest_point(x[v] + move, foot.triangle);
+            moved[v] = to.point;
+            surface_triangle_[v] = to.triangle;
         });
         x = std::move(moved);
     }
@@ -175,7 +181,10 @@ public:
         // whatever the thread count.
         std::vector<Share> shares(samples_.size());
         parallel_for(samples_.size(), [&](std::size_t begin, std::size_t end) {
-            for (std::size_t i = begin; i < end; ++i) shares[i] = share(boundary, samples_[i], x);
+            for (std::size_t i = begin; i < end; ++i) {
+                shares[i] = share(boundary, samples_[i], x, boundary_triangle_[i]);
+                boundary_triangle_[i] = shares[i].triangle;
+            }
         });
         std::vector<Vec3> pull(x.size(), Vec3::Zero());
         std::vector<double> weight(x.size(), 0);
@@ -195,7 +204,10 @@ public:
             const int v = points_[i];
             if (weight[v] == 0) return;
             const Vec3 centroid = pull[v] / weight[v];
-            x[v] = index_.closest_point(x[v] + options_.match_step * (centroid - x[v])).point;
+            const SurfacePoint to = index_.closest_point(
+                x[v] + options_.match_step * (centroid - x[v]), surface_triangle_[v]);
+            x[v] = to.point;
+            surface_triangle_[v] = to.triangle;
         });
     }
 
@@ -205,28 +217,30 @@ private:
         std::array<int, 3> corners{};
         std::array<double, 3> weights{};
         double gap = 0;  ///< distance from the sample to the boundary
+        int triangle = no_index;  ///< of the boundary, that the sample is closest to
     };
 
-    Share share(const SurfaceIndex& boundary, const Sample& s, const std::vector<Vec3>& x) const
+    Share share(const SurfaceIndex& boundary, const Sample& s, const std::vector<Vec3>& x,
+                int hint) const
     {
-        const SurfacePoint q = boundary.closest_point(s.point);
+        const SurfacePoint q = boundary.closest_point(s.point, hint);
         const auto& t = triangles_[q.triangle];
         const Vec3 lambda = barycentric(q.point, x[t[0]], x[t[1]], x[t[2]]).cwiseMax(0);
         const double total = lambda.sum();
-        Share result{t, {}, (q.point - s.point).norm()};
+        Share result{t, {}, (q.point - s.point).norm(), q.triangle};
         for (int k = 0; k < 3; ++k) result.weights[k] = s.weight * lambda[k] / total;
         return result;
     }
 
     // The surface point the ray from origin through p first hits, when it hits the surface
     // from inside.
-    std::optional<Vec3> ray_hit(const Vec3& p, const Vec3& origin) const
+    std::optional<SurfacePoint> ray_hit(const Vec3& p, const Vec3& origin) const
     {
         const Vec3 dir = p - origin;
         const double length = dir.norm();
         if (!(length > 0)) return std::nullopt;
         const auto hit = index_.first_hit(origin, dir / length);
-        if (hit && index_.triangle_normal(hit->triangle).dot(dir) > 0) return hit->point;
+        if (hit && index_.triangle_normal(hit->triangle).dot(dir) > 0) return hit;
         return std::nullopt;
     }
 
@@ -245,6 +259,10 @@ private:
     std::vector<std::vector<int>> neighbours_;
     std::vector<int> points_;
     std::vector<std::array<int, 3>> triangles_;  ///< the boundary quads, two triangles each
+    // The triangles of the last answers, per boundary point (of the surface) and per sample (of
+    // the boundary): hints that make the next closest-point queries faster.
+    mutable std::vector<int> surface_triangle_;
+    mutable std::vector<int> boundary_triangle_;
 };
 
 }  // namespace
