@@ -108,23 +108,36 @@ public:
         }
 
         // softmin(s) = min(s) - log(sum exp(-β (s - min(s)))) / β; the weights are its
-        // derivatives with respect to each s.
+        // derivatives with respect to each s. The exponentials are taken in parallel, the sums
+        // in a fixed order.
         const double beta = options_.sharpness;
         weight_.resize(9 * n);
+        hex_weight_.resize(9 * n);
+        hex_softmin_.resize(n);
+        hex_weight_sum_.resize(n);
+        parallel_for(n, [&](size_t begin, size_t end) {
+            for (size_t h = begin; h < end; ++h) {
+                const double* v = &value_[9 * h];
+                const double mh = *std::min_element(v, v + 9);
+                double zh = 0;
+                for (size_t j = 0; j < 9; ++j) {
+                    weight_[9 * h + j] = std::exp(-beta * (v[j] - m));
+                    zh += hex_weight_[9 * h + j] = std::exp(-beta * (v[j] - mh));
+                }
+                hex_softmin_[h] = mh - std::log(zh) / beta;
+                hex_weight_sum_[h] = zh;
+            }
+        });
         double z = 0;
-        for (size_t i = 0; i < weight_.size(); ++i)
-            z += weight_[i] = std::exp(-beta * (value_[i] - m));
+        for (double w : weight_) z += w;
         double energy = -(m - std::log(z) / beta);
-        for (double& w : weight_) w /= z;
         const double per_hex = options_.mean_weight / static_cast<double>(n);
-        for (size_t i = 0; i < 9 * n; i += 9) {
-            const double mh = *std::min_element(&value_[i], &value_[i] + 9);
-            std::array<double, 9> wh;
-            double zh = 0;
-            for (size_t j = 0; j < 9; ++j) zh += wh[j] = std::exp(-beta * (value_[i + j] - mh));
-            energy -= per_hex * (mh - std::log(zh) / beta);
-            for (size_t j = 0; j < 9; ++j) weight_[i + j] += per_hex * wh[j] / zh;
-        }
+        for (size_t h = 0; h < n; ++h) energy -= per_hex * hex_softmin_[h];
+        parallel_for(n, [&](size_t begin, size_t end) {
+            for (size_t k = 9 * begin; k < 9 * end; ++k) {
+                weight_[k] = weight_[k] / z + per_hex * hex_weight_[k] / hex_weight_sum_[k / 9];
+            }
+        });
 
         corner_grad_.resize(8 * n);
         parallel_for(n, [&](size_t begin, size_t end) {
@@ -243,6 +256,9 @@ private:
     std::vector<double> value_;                   ///< per hex, its 9 frames' scaled Jacobians
     std::vector<std::array<Vec3, 3>> edge_grad_;  ///< per frame, ∂s/∂ of its 3 edges
     std::vector<double> weight_;                  ///< per frame, ∂(-energy)/∂s
+    std::vector<double> hex_weight_;              ///< per frame, exp(-β (s - its hex's min))
+    std::vector<double> hex_softmin_;             ///< per hex, the soft minimum of its frames
+    std::vector<double> hex_weight_sum_;          ///< per hex, the sum of its hex_weight_
     std::vector<Vec3> corner_grad_;               ///< per hex corner, ∂(-energy)/∂ of it
     std::vector<Edge> edges_;                     ///< of the hexes measured, once each
 };
