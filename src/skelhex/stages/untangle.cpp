@@ -35,8 +35,8 @@ constexpr double tiny_epsilon = 1e-10;
 /// Relative energy change under which an outer iteration counts as converged (DESIGN §8.2).
 constexpr double energy_converged_rel = 1e-5;
 
-/// Rings of hexes around the hexes that need it (inverted ones, released points) that may move
-/// once the rest of the mesh is optimised.
+/// How many rings of hexes around those that still need work (inverted hexes, released points)
+/// may move once the rest of the mesh is optimised.
 constexpr int active_rings = 3;
 
 /// Point v of a flat coordinate array (3 per point).
@@ -1015,7 +1015,10 @@ UntangleResult Untangler::run()
             // The first iteration leaves few hexes inverted, scattered: from then on only the
             // points near them move, at a fraction of the cost.
             std::optional<ActivePart> part;
-            if (it > 0) part = restrict_to(problem_, free_points_, near_inverted(sj));
+            if (it > 0) {
+                part = restrict_to(problem_, free_points_, near_inverted(sj));
+                if (part->free_points.empty()) break;  // nothing near them may move
+            }
             const Problem& problem = part ? part->problem : problem_;
             Objective part_objective(problem, pos_, part ? part->free_points : free_points_);
             Objective& active = part ? part_objective : objective;
