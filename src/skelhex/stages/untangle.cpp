@@ -312,6 +312,22 @@ ActivePart restrict_to(const Problem& full, const std::vector<int>& free_points,
     return part;
 }
 
+/// The points of the `hexes` (of mesh) whose `sj` is <= threshold and of the hexes of mesh within
+/// `rings` rings of them.
+std::vector<bool> near_poor(const HexMesh& mesh,
+                            const std::vector<std::array<int, 8>>& hexes,
+                            const std::vector<double>& sj,
+                            double threshold,
+                            int rings)
+{
+    std::vector<bool> near(mesh.points.size(), false);
+    for (size_t h = 0; h < hexes.size(); ++h) {
+        if (sj[h] > threshold) continue;
+        for (int v : hexes[h]) near[v] = true;
+    }
+    return grow_by_rings(mesh, std::move(near), rings);
+}
+
 void check_input(const HexMesh& mesh,
                  const std::vector<bool>& is_locked,
                  const std::vector<double>& target_size)
@@ -849,7 +865,6 @@ public:
 private:
     void refresh_surface();
     void minimise(Objective& objective, Eigen::VectorXd& x);
-    std::vector<bool> near_inverted(const std::vector<double>& sj) const;
 
     const HexMesh& mesh_;
     const std::vector<bool>& is_locked_;
@@ -890,18 +905,6 @@ void Untangler::refresh_surface()
         problem_.surface_normal[k] =
             length > 0 && std::isfinite(length) ? Vec3(n / length) : Vec3::Zero();
     }
-}
-
-/// The points of the hexes of problem_ with sj <= 0 and of the hexes within active_rings rings
-/// of them.
-std::vector<bool> Untangler::near_inverted(const std::vector<double>& sj) const
-{
-    std::vector<bool> near(mesh_.points.size(), false);
-    for (size_t h = 0; h < sj.size(); ++h) {
-        if (sj[h] > 0) continue;
-        for (int v : problem_.hexes[h]) near[v] = true;
-    }
-    return grow_by_rings(mesh_, std::move(near), active_rings);
 }
 
 void Untangler::minimise(Objective& objective, Eigen::VectorXd& x)
@@ -1016,7 +1019,8 @@ UntangleResult Untangler::run()
             // points near them move, at a fraction of the cost.
             std::optional<ActivePart> part;
             if (it > 0) {
-                part = restrict_to(problem_, free_points_, near_inverted(sj));
+                part = restrict_to(problem_, free_points_,
+                                   near_poor(mesh_, problem_.hexes, sj, 0, active_rings));
                 if (part->free_points.empty()) break;  // nothing near them may move
             }
             const Problem& problem = part ? part->problem : problem_;
@@ -1034,10 +1038,7 @@ UntangleResult Untangler::run()
             active.min_sj_target = options_.min_sj_target;
             minimise(active, y);
             active.stop_when_valid = false;
-            if (part) {
-                objective.n_evaluations += part_objective.n_evaluations;
-                objective.gather(x);
-            }
+            if (part) objective.n_evaluations += part_objective.n_evaluations;
             const double e = problem.evaluate<false>(pos_.data(), eps, nullptr, min_det);
             ++stats_.n_outer_iterations;
             sj = hex_sjs(problem_.hexes, pos_);
@@ -1063,6 +1064,7 @@ UntangleResult Untangler::run()
                                : tiny_epsilon;
             e_prev = e;
         }
+        objective.gather(x);  // the restricted iterations moved pos_ without x
         stats_.min_sj_untangled = current.min;
 
         // Smoothing at ε tiny. The energy optimum is not the max-min SJ one, so smoothing may
@@ -1144,17 +1146,11 @@ void add_work(UntangleStats& total, const UntangleStats& run)
 }
 
 
-/// The points of the hexes of scaled Jacobian <= threshold and of the hexes within `rings`
-/// rings of them.
+/// The points of the hexes of mesh of scaled Jacobian <= threshold and of the hexes within
+/// `rings` rings of them.
 std::vector<bool> near_poor(const HexMesh& mesh, int rings, double threshold)
 {
-    std::vector<bool> near(mesh.points.size(), false);
-    const std::vector<double> sj = scaled_jacobians(mesh);
-    for (size_t h = 0; h < mesh.hexes.size(); ++h) {
-        if (sj[h] > threshold) continue;
-        for (int v : mesh.hexes[h]) near[v] = true;
-    }
-    return grow_by_rings(mesh, std::move(near), rings);
+    return near_poor(mesh, mesh.hexes, scaled_jacobians(mesh), threshold, rings);
 }
 
 /// `options` with the stall stop off, for a run that no release round follows.
