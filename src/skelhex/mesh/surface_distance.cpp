@@ -110,17 +110,22 @@ std::vector<int> spatial_order(const std::vector<Vec3>& points)
 std::vector<double> distances(const std::vector<Vec3>& points, const SurfaceIndex& surface)
 {
     const std::vector<int> order = spatial_order(points);
-    std::vector<double> d(points.size());
+    // The queries read the points in Z order from a copy: read in place, at random, they miss
+    // the cache.
+    std::vector<Vec3> ordered(order.size());
+    for (std::size_t i = 0; i < order.size(); ++i) ordered[i] = points[order[i]];
+    std::vector<double> ordered_d(order.size());
     parallel_for(order.size(), [&](std::size_t begin, std::size_t end) {
         // Consecutive points are close: each query starts from the previous one's triangle.
         int hint = no_index;
         for (std::size_t i = begin; i < end; ++i) {
-            const Vec3& p = points[order[i]];
-            const SurfacePoint q = surface.closest_point(p, hint);
-            d[order[i]] = (q.point - p).norm();
+            const SurfacePoint q = surface.closest_point(ordered[i], hint);
+            ordered_d[i] = (q.point - ordered[i]).norm();
             hint = q.triangle;
         }
     });
+    std::vector<double> d(points.size());
+    for (std::size_t i = 0; i < order.size(); ++i) d[order[i]] = ordered_d[i];
     return d;
 }
 

@@ -151,8 +151,13 @@ BvhHit TriangleBvh::closest(const Vec3& p, int hint) const
         bound = (1 + 1e-9) * (closest_on_triangle(p, a, b, c) - p).squaredNorm() + 1e-300;
     }
     // Nodes still to visit with the squared distance from p to their box. Each level of the
-    // tree leaves at most one node behind, so 64 entries are plenty.
-    std::array<std::pair<int, double>, 64> stack;
+    // tree leaves at most one node behind, so 64 entries are plenty. (Entry is trivial, so the
+    // stack is not zeroed on every query, which a std::pair would be.)
+    struct Entry {
+        int node;
+        double box_distance;
+    };
+    std::array<Entry, 64> stack;
     int top = 0;
     stack[top++] = {0, squared_distance_to_box(p, nodes_[0].lo, nodes_[0].hi)};
     while (top > 0) {
