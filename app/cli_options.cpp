@@ -58,6 +58,8 @@ void declare_options(CLI::App& app, CommandLine& line)
         ->capture_default_str();
     quality->add_option("--min-sj", line.quality.min_sj,
                         "Exit with code 4 when some hex has scaled Jacobian <= this value");
+    quality->add_option("--threads", line.quality.threads, "Threads of the parallel loops (default 0: one per core); the report does not depend on it")
+        ->check(CLI::NonNegativeNumber);
     line.quality_app = quality;
 
     CLI::App* check = app.add_subcommand("check", "Validate (and repair) a surface and a skeleton");

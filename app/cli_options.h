@@ -17,6 +17,7 @@ struct QualityCommand {
     std::string json;
     int n_samples = 200000;
     std::optional<double> min_sj;
+    int threads = 0;  ///< 0: hardware concurrency
 };
 
 /// `skelhex check SURFACE [SKELETON] [-o REPAIRED]`

@@ -128,6 +128,7 @@ int run_skeleton(const SkeletonCommand& command)
 
 int run_quality(const QualityCommand& command)
 {
+    set_thread_count(command.threads);
     Timer timer;
     const HexMesh mesh = read_hex_mesh(command.mesh);
     log_info("mesh " + command.mesh + ": " + std::to_string(mesh.hexes.size()) + " hexes");

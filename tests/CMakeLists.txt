@@ -44,6 +44,10 @@ add_test(NAME cli.mesh_of_example
           ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/example
           ${PROJECT_SOURCE_DIR}/examples/bent_tube.obj ${PROJECT_SOURCE_DIR}/examples/bent_tube.skel)
 set_tests_properties(cli.mesh_of_example PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME cli.quality_threads_agree
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/quality_threads.sh $<TARGET_FILE:skelhex_cli>
+          ${CMAKE_CURRENT_BINARY_DIR}/quality_threads
+          ${PROJECT_SOURCE_DIR}/examples/bent_tube.obj ${PROJECT_SOURCE_DIR}/examples/bent_tube.skel)
 add_test(NAME cli.version COMMAND skelhex_cli --version)
 set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "skelhex [0-9]+\\.[0-9]+")
 add_test(NAME cli.bad_usage_exits_1
