@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "skelhex/stages/project_to_surface.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "fixtures.h"
@@ -111,6 +113,39 @@ TEST(ProjectToSurface, far_samples_pull_the_boundary_up_a_spike)
     const double gap_plain = surface_to_boundary(plain.mesh, spiked);
     const double gap_pulled = surface_to_boundary(pulled.mesh, spiked);
     EXPECT_LT(gap_pulled, 0.95 * gap_plain) << gap_plain << " " << gap_pulled;
+}
+
+TEST(ProjectToSurface, a_fine_surface_is_matched_as_closely_through_merged_samples)
+{
+    // A sphere of 32768 triangles with a cone on top, a 4x4x4 grid (192 boundary triangles): the
+    // matching merges the surface's triangles into about 8 samples per boundary triangle, and
+    // the boundary still goes as far up the cone as with one sample per triangle.
+    TriMesh spiked = test::octahedron_sphere(6);
+    for (Vec3& p : spiked.points) {
+        if (p.z() > 0) p.z() += 0.8 * std::max(0.0, 1 - p.head<2>().norm() / 0.35);
+    }
+    const SurfaceIndex index(spiked);
+    HexMesh grid = test::hex_grid(4, 4, 4);
+    for (Vec3& p : grid.points) p = (p - Vec3(2, 2, 2)) * 0.2 + Vec3(0.001, 0.0013, 0);
+    const std::vector<Vec3> origin(grid.points.size(), Vec3::Zero());
+
+    ProjectionOptions every;
+    every.match_samples_per_triangle = 0;
+    const ProjectedMesh all = project_to_surface(grid, origin, spiked, index, every);
+    const ProjectedMesh merged = project_to_surface(grid, origin, spiked, index);
+    EXPECT_EQ(all.stats.n_match_samples, static_cast<int>(spiked.triangles.size()));
+    EXPECT_GT(merged.stats.n_match_samples, 4 * 192);
+    EXPECT_LT(merged.stats.n_match_samples, 16 * 192);
+    const double gap_all = surface_to_boundary(all.mesh, spiked);
+    const double gap_merged = surface_to_boundary(merged.mesh, spiked);
+    EXPECT_LT(gap_merged, 1.05 * gap_all) << gap_all << " " << gap_merged;
+    // The matching is what draws the boundary up the cone here (gaps .83 without, .58 with,
+    // .74 with only 8 samples in all).
+    ProjectionOptions unmatched;
+    unmatched.match_iterations = 0;
+    EXPECT_LT(gap_all,
+              0.8 * surface_to_boundary(
+                        project_to_surface(grid, origin, spiked, index, unmatched).mesh, spiked));
 }
 
 TEST(ProjectToSurface, quads_folded_by_the_rays_are_relaxed_flat)

@@ -78,7 +78,8 @@ std::string pipeline_stats_json(const PipelineResult& r)
     j["projection"] = {{"boundary_points", p.n_boundary_points},
                        {"closest_fallbacks", p.n_closest_fallbacks},
                        {"folded_quads", p.n_folded_quads},
-                       {"folded_quads_left", p.n_folded_quads_left}};
+                       {"folded_quads_left", p.n_folded_quads_left},
+                       {"match_samples", p.n_match_samples}};
     const UntangleStats& u = r.untangled.stats;
     j["untangling"] = {{"inverted_before", u.n_inverted_before},
                        {"inverted_after", u.n_inverted_after},

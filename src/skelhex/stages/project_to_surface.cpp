@@ -25,33 +25,73 @@ Vec3 barycentric(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
     return {u, v, 1 - u - v};
 }
 
-// A triangle of the input surface as a sample for the matching: its centroid and area.
+// A sample of the input surface for the matching: a point and the area it stands for.
 struct Sample {
     Vec3 point;
     double weight;
 };
 
-std::vector<Sample> triangle_samples(const TriMesh& surface)
+/// One sample per triangle of the surface (its centroid), or, when that would give more than
+/// max_samples (> 0), one per cell of a grid sized for about max_samples and per dominant axis
+/// of the triangles' normals (the two sides of a thin part stay apart): the area-weighted mean
+/// of the centroids of its triangles. A fine input surface adds nothing to the matching of a
+/// coarser boundary but queries.
+std::vector<Sample> matching_samples(const TriMesh& surface, std::size_t max_samples)
 {
     std::vector<Sample> samples;
+    std::vector<int> sides;  // per sample, the dominant axis and sign of its normal
     samples.reserve(surface.triangles.size());
     for (const auto& t : surface.triangles) {
         const Vec3& a = surface.points[t[0]];
         const Vec3& b = surface.points[t[1]];
         const Vec3& c = surface.points[t[2]];
-        const double area = 0.5 * (b - a).cross(c - a).norm();
-        if (area > 0) samples.push_back({(a + b + c) / 3, area});
+        const Vec3 n = (b - a).cross(c - a);
+        const double area = 0.5 * n.norm();
+        if (!(area > 0)) continue;
+        int axis = 0;
+        n.cwiseAbs().maxCoeff(&axis);
+        samples.push_back({(a + b + c) / 3, area});
+        sides.push_back(2 * axis + (n[axis] > 0 ? 1 : 0));
     }
-    return samples;
+    if (max_samples == 0 || samples.size() <= max_samples) return samples;
+
+    double area = 0;
+    Vec3 lo = Vec3::Constant(INFINITY);
+    for (const Sample& s : samples) {
+        area += s.weight;
+        lo = lo.cwiseMin(s.point);
+    }
+    const double cell = std::sqrt(area / static_cast<double>(max_samples));
+    std::vector<std::pair<std::array<long long, 4>, std::size_t>> keyed(samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        const Vec3 q = (samples[i].point - lo) / cell;
+        keyed[i] = {{static_cast<long long>(q.x()), static_cast<long long>(q.y()),
+                     static_cast<long long>(q.z()), sides[i]},
+                    i};
+    }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<Sample> merged;
+    for (std::size_t begin = 0; begin < keyed.size();) {
+        Vec3 sum = Vec3::Zero();
+        double weight = 0;
+        std::size_t end = begin;
+        for (; end < keyed.size() && keyed[end].first == keyed[begin].first; ++end) {
+            const Sample& s = samples[keyed[end].second];
+            sum += s.weight * s.point;
+            weight += s.weight;
+        }
+        merged.push_back({sum / weight, weight});
+        begin = end;
+    }
+    return merged;
 }
 
 class Projector {
 public:
     Projector(const HexMesh& mesh, const TriMesh& surface, const SurfaceIndex& index,
               const ProjectionOptions& options)
-        : index_(index), options_(options), samples_(triangle_samples(surface)),
-          neighbours_(mesh.points.size()), surface_triangle_(mesh.points.size(), no_index),
-          boundary_triangle_(samples_.size(), no_index)
+        : index_(index), options_(options), neighbours_(mesh.points.size()),
+          surface_triangle_(mesh.points.size(), no_index)
     {
         for (const BoundaryQuad& quad : build_topology(mesh).boundary) {
             const auto& c = quad.corners;
@@ -62,6 +102,10 @@ public:
                 neighbours_[c[(i + 1) % 4]].push_back(c[i]);
             }
         }
+        samples_ = matching_samples(
+            surface, static_cast<std::size_t>(options.match_samples_per_triangle *
+                                              static_cast<double>(triangles_.size())));
+        boundary_triangle_.assign(samples_.size(), no_index);
         for (int v = 0; v < static_cast<int>(mesh.points.size()); ++v) {
             auto& n = neighbours_[v];
             if (n.empty()) continue;
@@ -72,6 +116,7 @@ public:
     }
 
     const std::vector<int>& boundary_points() const { return points_; }
+    int n_samples() const { return static_cast<int>(samples_.size()); }
 
     // Rays from the skeleton. A ray that goes much farther than its neighbours' has slipped
     // into another part of the shape; it, and a ray that misses, is replaced by the closest
@@ -278,6 +323,7 @@ ProjectedMesh project_to_surface(const HexMesh& mesh,
     for (int v : projector.boundary_points()) result.is_boundary[v] = true;
     std::vector<Vec3>& x = result.mesh.points;
     result.stats.n_boundary_points = static_cast<int>(projector.boundary_points().size());
+    result.stats.n_match_samples = projector.n_samples();
     result.stats.n_closest_fallbacks = projector.cast_rays(x, point_origin);
     result.stats.n_ray_hits = result.stats.n_boundary_points - result.stats.n_closest_fallbacks;
     for (int i = 0; i < options.relax_iterations; ++i) projector.relax(x);

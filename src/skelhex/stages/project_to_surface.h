@@ -25,6 +25,10 @@ struct ProjectionOptions {
     double relax_step = 0.5;    ///< fraction of the move toward the neighbours' mean per round
     int match_iterations = 10;  ///< rounds of bidirectional matching, each followed by relaxation
     double match_step = 0.5;    ///< fraction of the move toward the matched surface centroid
+    double match_samples_per_triangle = 8;  ///< at most about this many surface samples per
+                                            ///< boundary triangle in the matching: a finer
+                                            ///< surface's triangles are merged by cells of a
+                                            ///< grid (0: one sample per surface triangle)
     double far_pull = 1;        ///< a sample weighs its area times 1 + far_pull d / mean(d), d its
                                 ///< distance to the boundary: uncovered tips and lobes pull harder
     double fold_angle = 90;     ///< a boundary quad is folded when the two triangles of one of
@@ -39,6 +43,7 @@ struct ProjectionStats {
     int n_closest_fallbacks = 0; ///< boundary points placed by closest point instead
     int n_folded_quads = 0;      ///< boundary quads folded after the matching
     int n_folded_quads_left = 0; ///< after the relaxation around them
+    int n_match_samples = 0;     ///< surface samples of the matching
 };
 
 struct ProjectedMesh {
