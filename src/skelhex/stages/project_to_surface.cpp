@@ -103,7 +103,7 @@ public:
             }
         }
         samples_ = matching_samples(
-            surface, static_cast<std::size_t>(options.match_samples_per_triangle *
+            surface, static_cast<std::size_t>(std::max(0.0, options.match_samples_per_triangle) *
                                               static_cast<double>(triangles_.size())));
         boundary_triangle_.assign(samples_.size(), no_index);
         for (int v = 0; v < static_cast<int>(mesh.points.size()); ++v) {
