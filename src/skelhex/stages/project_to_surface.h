@@ -15,8 +15,9 @@ class SurfaceIndex;
 /// section 6): a ray from the skeleton point each boundary point was built from, through the
 /// point, to the first surface hit (closest point when the ray misses or goes much farther than
 /// its neighbours' rays), then tangential relaxation on the surface, and bidirectional matching:
-/// every surface triangle pulls the corners of its closest boundary quad, the harder the farther
-/// it is, so that quads cover thin tips and follow concavities instead of bridging them.
+/// every surface triangle (or, on a surface much finer than the boundary, every cell of
+/// triangles) pulls the corners of its closest boundary quad, the harder the farther it is, so
+/// that quads cover thin tips and follow concavities instead of bridging them.
 /// Last, the quads the matching folded over small features get more relaxation around them.
 /// Interior points do not move.
 struct ProjectionOptions {
