@@ -22,6 +22,15 @@ HexMesh small_grid(double half, const Vec3& shift)
     return grid;
 }
 
+// A 4x4x4 grid of hexes of edge `spacing` centred near the origin (slightly off it, so that no
+// ray from the origin runs along an edge of the surface).
+HexMesh grid_near_origin(double spacing)
+{
+    HexMesh grid = test::hex_grid(4, 4, 4);
+    for (Vec3& p : grid.points) p = (p - Vec3(2, 2, 2)) * spacing + Vec3(0.001, 0.0013, 0);
+    return grid;
+}
+
 ProjectionOptions rays_only()
 {
     ProjectionOptions options;
@@ -102,8 +111,7 @@ TEST(ProjectToSurface, far_samples_pull_the_boundary_up_a_spike)
         if ((p - Vec3(0, 0, 1)).norm() < 1e-12) p = Vec3(0, 0, 2);
     }
     const SurfaceIndex index(spiked);
-    HexMesh grid = test::hex_grid(4, 4, 4);
-    for (Vec3& p : grid.points) p = (p - Vec3(2, 2, 2)) * 0.2 + Vec3(0.001, 0.0013, 0);
+    HexMesh grid = grid_near_origin(0.2);
     const std::vector<Vec3> origin(grid.points.size(), Vec3::Zero());
 
     ProjectionOptions even;
@@ -125,8 +133,7 @@ TEST(ProjectToSurface, a_fine_surface_is_matched_as_closely_through_merged_sampl
         if (p.z() > 0) p.z() += 0.8 * std::max(0.0, 1 - p.head<2>().norm() / 0.35);
     }
     const SurfaceIndex index(spiked);
-    HexMesh grid = test::hex_grid(4, 4, 4);
-    for (Vec3& p : grid.points) p = (p - Vec3(2, 2, 2)) * 0.2 + Vec3(0.001, 0.0013, 0);
+    HexMesh grid = grid_near_origin(0.2);
     const std::vector<Vec3> origin(grid.points.size(), Vec3::Zero());
 
     ProjectionOptions every;
@@ -155,8 +162,7 @@ TEST(ProjectToSurface, quads_folded_by_the_rays_are_relaxed_flat)
     // around folded quads unfolds them; the points stay on the sphere.
     const TriMesh sphere = test::octahedron_sphere(4);
     const SurfaceIndex index(sphere);
-    HexMesh grid = test::hex_grid(4, 4, 4);
-    for (Vec3& p : grid.points) p = (p - Vec3(2, 2, 2)) * 0.1 + Vec3(0.001, 0.0013, 0);
+    HexMesh grid = grid_near_origin(0.1);
     const int pushed = index_of(grid, Vec3(0.001, 0.0013, 0) + Vec3(0, 0, 0.2));
     ASSERT_GE(pushed, 0);
     grid.points[pushed] += Vec3(0.12, 0.07, 0);

@@ -55,13 +55,13 @@ std::vector<Sample> matching_samples(const TriMesh& surface, std::size_t max_sam
     }
     if (max_samples == 0 || samples.size() <= max_samples) return samples;
 
-    double area = 0;
+    double total_area = 0;
     Vec3 lo = Vec3::Constant(INFINITY);
     for (const Sample& s : samples) {
-        area += s.weight;
+        total_area += s.weight;
         lo = lo.cwiseMin(s.point);
     }
-    const double cell = std::sqrt(area / static_cast<double>(max_samples));
+    const double cell = std::sqrt(total_area / static_cast<double>(max_samples));
     std::vector<std::pair<std::array<long long, 4>, std::size_t>> keyed(samples.size());
     for (std::size_t i = 0; i < samples.size(); ++i) {
         const Vec3 q = (samples[i].point - lo) / cell;
