@@ -140,8 +140,7 @@ TriangleBvh::TriangleBvh(std::vector<BvhTriangle> triangles) : triangles_(std::m
 
 BvhHit TriangleBvh::closest(const Vec3& p, int hint) const
 {
-    BvhHit best;
-    if (nodes_.empty()) return best;
+    if (nodes_.empty()) return {};
     // The hint's distance bounds the answer's: boxes beyond it are skipped. The margin, far
     // above rounding, keeps every box that could hold a triangle at the answer's distance, so
     // the same triangle wins as without the hint.
@@ -150,43 +149,59 @@ BvhHit TriangleBvh::closest(const Vec3& p, int hint) const
         const auto& [a, b, c] = triangles_[slot_of_id_[hint]].corners;
         bound = (1 + 1e-9) * (closest_on_triangle(p, a, b, c) - p).squaredNorm() + 1e-300;
     }
-    // Nodes still to visit with the squared distance from p to their box. Each level of the
-    // tree leaves at most one node behind, so 64 entries are plenty. (Entry is trivial, so the
-    // stack is not zeroed on every query, which a std::pair would be.)
+    // The best so far in locals, which stay in registers; in the returned struct they went
+    // through memory on every comparison.
+    double best_distance = INFINITY;
+    Vec3 best_point = Vec3::Zero();
+    int best_slot = -1;
+    // Far children still to visit with the squared distance from p to their box; the nearer
+    // child is visited at once. Each level of the tree leaves at most one node behind, so 64
+    // entries are plenty. (Entry is trivial, so the stack is not zeroed on every query, which
+    // a std::pair would be.)
     struct Entry {
         int node;
         double box_distance;
     };
     std::array<Entry, 64> stack;
     int top = 0;
-    stack[top++] = {0, squared_distance_to_box(p, nodes_[0].lo, nodes_[0].hi)};
-    while (top > 0) {
-        const auto [index, box_distance] = stack[--top];
-        if (box_distance >= best.squared_distance || box_distance > bound) continue;
-        const Node& node = nodes_[index];
-        if (node.count > 0) {
+    int index = 0;
+    double box_distance = squared_distance_to_box(p, nodes_[0].lo, nodes_[0].hi);
+    for (;;) {
+        if (box_distance < best_distance && box_distance <= bound) {
+            const Node& node = nodes_[index];
+            if (node.count == 0) {
+                int near = node.first;
+                int far = node.first + 1;
+                double near_distance = squared_distance_to_box(p, nodes_[near].lo, nodes_[near].hi);
+                double far_distance = squared_distance_to_box(p, nodes_[far].lo, nodes_[far].hi);
+                if (far_distance < near_distance) {
+                    std::swap(near, far);
+                    std::swap(near_distance, far_distance);
+                }
+                if (far_distance < best_distance && far_distance <= bound)
+                    stack[top++] = {far, far_distance};
+                index = near;
+                box_distance = near_distance;
+                continue;
+            }
             for (int i = node.first; i < node.first + node.count; ++i) {
                 const auto& [a, b, c] = triangles_[i].corners;
                 const Vec3 q = closest_on_triangle(p, a, b, c);
                 const double d = (q - p).squaredNorm();
-                if (d < best.squared_distance) best = {q, d, triangles_[i].id};
+                if (d < best_distance) {
+                    best_distance = d;
+                    best_point = q;
+                    best_slot = i;
+                }
             }
-            continue;
         }
-        int near = node.first;
-        int far = node.first + 1;
-        double near_distance = squared_distance_to_box(p, nodes_[near].lo, nodes_[near].hi);
-        double far_distance = squared_distance_to_box(p, nodes_[far].lo, nodes_[far].hi);
-        if (far_distance < near_distance) {
-            std::swap(near, far);
-            std::swap(near_distance, far_distance);
-        }
-        // The nearer child goes on top, so it is visited first and tightens the bound early.
-        if (far_distance < best.squared_distance && far_distance <= bound)
-            stack[top++] = {far, far_distance};
-        stack[top++] = {near, near_distance};
+        if (top == 0) break;
+        --top;
+        index = stack[top].node;
+        box_distance = stack[top].box_distance;
     }
-    return best;
+    if (best_slot < 0) return {};
+    return {best_point, best_distance, triangles_[best_slot].id};
 }
 
 }  // namespace skelhex
