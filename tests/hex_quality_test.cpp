@@ -57,10 +57,25 @@ TEST(HexQuality, collapsed_hex_is_degenerate_with_zero_jacobian)
     EXPECT_EQ(j.scaled, 0.0);
 }
 
+TEST(HexQuality, an_edge_is_null_below_verdicts_threshold_on_the_bbox_diagonal)
+{
+    // The threshold is 2.22e-15 times the squared diagonal (3 for the unit cube): an edge of
+    // 5e-8 is null, one of 2e-7 is not, though both are far shorter than the others.
+    for (const auto& [length, is_null] : {std::pair{5e-8, true}, std::pair{2e-7, false}}) {
+        std::array<Vec3, 8> p = unit_cube();
+        p[1] = Vec3(length, 0, 0);
+        const HexJacobian j = scaled_jacobian(p);
+        EXPECT_EQ(j.is_degenerate, is_null) << length;
+        EXPECT_EQ(j.scaled == 0.0, is_null) << length;
+    }
+}
+
 TEST(HexQuality, non_finite_corner_gives_zero)
 {
     std::array<Vec3, 8> p = unit_cube();
     p[5].y() = std::nan("");
+    EXPECT_EQ(scaled_jacobian(p).scaled, 0.0);
+    p[5].y() = INFINITY;
     EXPECT_EQ(scaled_jacobian(p).scaled, 0.0);
 }
 

@@ -26,7 +26,8 @@ Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b)
 /// The point of triangle abc closest to p. The signs of a few dot products tell which Voronoi
 /// region of the triangle (a corner, an edge or the face) holds p; see Ericson, Real-Time
 /// Collision Detection, 5.1.5.
-Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+[[gnu::always_inline]] inline Vec3 closest_on_triangle(const Vec3& p, const Vec3& a,
+                                                     const Vec3& b, const Vec3& c)
 {
     const Vec3 ab = b - a;
     const Vec3 ac = c - a;

@@ -32,6 +32,8 @@ void add_frames(const std::array<Vec3, 8>& p, unsigned mask, FramesBound& bound)
         const auto [a, b, c] = jacobian_frame(p, i);
         const double la = a.squaredNorm(), lb = b.squaredNorm(), lc = c.squaredNorm();
         bound.min_length_sq = std::min({bound.min_length_sq, la, lb, lc});
+        bound.max_length_sq = std::max({bound.max_length_sq, la, lb, lc});
+        bound.length_sq_sum += la + lb + lc;
         bound.min_sj = std::min(bound.min_sj, a.dot(b.cross(c)) / std::sqrt(la * lb * lc));
     }
 }
@@ -53,14 +55,22 @@ FramesBound frames_bound(const std::array<Vec3, 8>& p, unsigned frames)
 HexJacobian scaled_jacobian(const std::array<Vec3, 8>& p, unsigned frames,
                             const FramesBound& others)
 {
+    FramesBound bound = others;
+    add_frames(p, frames, bound);
+    // The 9 frames hold every edge, and any two corners are at most 3 edges apart, so the
+    // squared bbox diagonal is at most 27 times the longest edge's: far above Verdict's
+    // threshold, as almost always, the bbox need not be computed. (A non-finite corner makes
+    // the sum non-finite.)
+    if (std::isfinite(bound.length_sq_sum) &&
+        bound.min_length_sq > 28 * null_length_sq_rel * bound.max_length_sq) {
+        return {std::isfinite(bound.min_sj) ? bound.min_sj : 0, false};
+    }
     Vec3 lo = p[0], hi = p[0];
     for (const Vec3& q : p) {
         if (!q.allFinite()) return {0, true};
         lo = lo.cwiseMin(q);
         hi = hi.cwiseMax(q);
     }
-    FramesBound bound = others;
-    add_frames(p, frames, bound);
     HexJacobian result{bound.min_sj, bound.min_length_sq <= null_length_sq_rel * (hi - lo).squaredNorm()};
     if (result.is_degenerate || !std::isfinite(result.scaled)) result.scaled = 0;
     return result;

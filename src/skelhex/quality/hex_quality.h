@@ -30,6 +30,8 @@ constexpr unsigned all_frames = 0x1ff;
 struct FramesBound {
     double min_sj = INFINITY;         ///< smallest det[a, b, c] / (|a| |b| |c|)
     double min_length_sq = INFINITY;  ///< smallest squared edge or axis length
+    double max_length_sq = 0;         ///< largest squared edge or axis length
+    double length_sq_sum = 0;         ///< of the squared lengths: not finite with a corner
 };
 
 FramesBound frames_bound(const std::array<Vec3, 8>& p, unsigned frames);
