@@ -22,6 +22,7 @@
 #include <Eigen/SparseCholesky>
 
 #include "skelhex/core/error.h"
+#include "skelhex/core/parallel.h"
 #include "skelhex/core/timer.h"
 #include "skelhex/mesh/skeleton_arcs.h"
 #include "skelhex/mesh/surface_index.h"
@@ -547,34 +548,40 @@ bool remove_one_tiny_cycle(Skeleton& s, int genus)
 int recenter_nodes(Skeleton& s, const SurfaceIndex& index)
 {
     const auto adjacency = skeleton_adjacency(s);
-    int n_moved = 0;
     std::vector<Vec3> moved = s.points;
     std::vector<double> radii = s.radii;
-    for (int v = 0; v < static_cast<int>(s.points.size()); ++v) {
-        if (adjacency[v].size() != 2) continue;
-        const Vec3 tangent = s.points[adjacency[v][1]] - s.points[adjacency[v][0]];
-        if (tangent.norm() <= 0) continue;
-        const Vec3 t = tangent.normalized();
-        const Vec3 start = s.points[v];
-        const double r0 = index.distance(start);
-        Vec3 p = start;
-        double step = 0.3 * r0;  // at most r0 in all
-        for (int k = 0; k < 12; ++k, step *= 0.7) {
-            Vec3 away = p - index.closest_point(p).point;
-            away -= away.dot(t) * t;
-            if (away.norm() < 1e-12 * (1 + r0)) break;
-            p += step * away.normalized();
+    std::vector<char> is_moved(s.points.size(), 0);
+    // Each node on its own, in parallel; each query hinted by the one before it, which only
+    // makes it faster (deep inside the shape a query visits much of the tree).
+    parallel_for(s.points.size(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t v = begin; v < end; ++v) {
+            if (adjacency[v].size() != 2) continue;
+            const Vec3 tangent = s.points[adjacency[v][1]] - s.points[adjacency[v][0]];
+            if (tangent.norm() <= 0) continue;
+            const Vec3 t = tangent.normalized();
+            const Vec3 start = s.points[v];
+            SurfacePoint foot = index.closest_point(start);
+            const double r0 = (foot.point - start).norm();
+            Vec3 p = start;
+            double step = 0.3 * r0;  // at most r0 in all
+            for (int k = 0; k < 12; ++k, step *= 0.7) {
+                foot = index.closest_point(p, foot.triangle);
+                Vec3 away = p - foot.point;
+                away -= away.dot(t) * t;
+                if (away.norm() < 1e-12 * (1 + r0)) break;
+                p += step * away.normalized();
+            }
+            const double r = (index.closest_point(p, foot.triangle).point - p).norm();
+            if (r > r0) {
+                moved[v] = p;
+                radii[v] = r;
+                is_moved[v] = 1;
+            }
         }
-        const double r = index.distance(p);
-        if (r > r0) {
-            moved[v] = p;
-            radii[v] = r;
-            ++n_moved;
-        }
-    }
+    });
     s.points = std::move(moved);
     s.radii = std::move(radii);
-    return n_moved;
+    return static_cast<int>(std::count(is_moved.begin(), is_moved.end(), 1));
 }
 
 /// A straight line fitted to the stretch of an arc that leaves a junction j between arc
