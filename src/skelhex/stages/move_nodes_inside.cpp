@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "skelhex/core/error.h"
+#include "skelhex/core/parallel.h"
 #include "skelhex/mesh/skeleton_arcs.h"
 #include "skelhex/mesh/surface_index.h"
 #include "skelhex/stages/clean_skeleton.h"
@@ -163,6 +164,50 @@ bool is_off_centre(const Vec3& p, const SurfaceIndex& surface, double recentre_f
     return depth < recentre_factor * half_chord;
 }
 
+/// What move_nodes_inside needs to know about one node: whether it is inside, whether it must
+/// move (outside, or off-centre), and where to. Reads only the node, its neighbours' input
+/// positions and the surface, so the nodes can be inspected in parallel.
+struct Inspection {
+    bool is_inside = false;
+    bool must_move = false;
+    double distance = 0;  ///< to the surface, when it must move
+    std::optional<MedialPoint> medial;
+};
+
+Inspection inspect(const Skeleton& input,
+                   int v,
+                   const std::vector<int>& around,
+                   const SurfaceIndex& surface,
+                   double recentre_factor)
+{
+    Inspection result;
+    const Vec3& p = input.points[v];
+    result.is_inside = surface.contains(p);
+    if (result.is_inside && !(recentre_factor > 0 && is_off_centre(p, surface, recentre_factor)))
+        return result;
+    result.must_move = true;
+    result.distance = surface.distance(p);
+    // The local arc direction, from the input positions (not the moved ones).
+    Vec3 tangent = Vec3::Zero();
+    if (around.size() == 2) tangent = input.points[around[1]] - input.points[around[0]];
+    if (around.size() == 1) tangent = p - input.points[around[0]];
+    result.medial = medial_point_near(p, tangent, surface);
+    if (!result.is_inside && around.size() == 1) {
+        // A leaf beyond the tip: also look back along its segment, from where it enters.
+        const Vec3 back = input.points[around[0]] - p;
+        const double length = back.norm();
+        const auto entry = length > 0 ? surface.first_hit(p, back / length) : std::nullopt;
+        if (entry && (entry->point - p).norm() < length) {
+            auto tip = deepest_on_ray(entry->point, back / length, surface,
+                                      length - (entry->point - p).norm());
+            if (tip) tip = centre_in_cross_section(*tip, back, surface);
+            if (tip && (!result.medial || tip->radius > result.medial->radius))
+                result.medial = tip;
+        }
+    }
+    return result;
+}
+
 }  // namespace
 
 MovedInside move_nodes_inside(const Skeleton& skeleton,
@@ -173,16 +218,27 @@ MovedInside move_nodes_inside(const Skeleton& skeleton,
     Skeleton& s = result.skeleton;
     s = skeleton;
     std::vector<std::vector<int>> adjacency = skeleton_adjacency(s);
+    // Every node inspected at once; a node whose neighbours changed since (a neighbour was
+    // dropped) is inspected again in turn.
+    std::vector<Inspection> inspections(s.points.size());
+    parallel_for(s.points.size(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t v = begin; v < end; ++v) {
+            if (adjacency[v].empty()) continue;
+            inspections[v] =
+                inspect(skeleton, static_cast<int>(v), adjacency[v], surface, recentre_factor);
+        }
+    });
+    std::vector<char> is_changed(s.points.size(), 0);
     bool any_dropped = false;
     for (int v = 0; v < static_cast<int>(s.points.size()); ++v) {
         if (adjacency[v].empty()) continue;
-        const bool is_inside = surface.contains(s.points[v]);
-        if (is_inside &&
-            !(recentre_factor > 0 && is_off_centre(s.points[v], surface, recentre_factor))) {
-            continue;
-        }
+        const Inspection inspection =
+            is_changed[v] ? inspect(skeleton, v, adjacency[v], surface, recentre_factor)
+                          : inspections[v];
+        if (!inspection.must_move) continue;
+        const bool is_inside = inspection.is_inside;
         if (!is_inside) {
-            const double outside = surface.distance(s.points[v]) / surface.bbox_diagonal();
+            const double outside = inspection.distance / surface.bbox_diagonal();
             if (outside > max_node_outside) {
                 std::ostringstream message;
                 message.imbue(std::locale::classic());
@@ -196,28 +252,11 @@ MovedInside move_nodes_inside(const Skeleton& skeleton,
             }
         }
         const std::vector<int>& around = adjacency[v];
-        // The local arc direction, from the input positions (not the moved ones).
-        Vec3 tangent = Vec3::Zero();
-        if (around.size() == 2) tangent = skeleton.points[around[1]] - skeleton.points[around[0]];
-        if (around.size() == 1) tangent = skeleton.points[v] - skeleton.points[around[0]];
-        auto medial = medial_point_near(s.points[v], tangent, surface);
-        if (!is_inside && around.size() == 1) {
-            // A leaf beyond the tip: also look back along its segment, from where it enters.
-            const Vec3 back = skeleton.points[around[0]] - skeleton.points[v];
-            const double length = back.norm();
-            const auto entry =
-                length > 0 ? surface.first_hit(s.points[v], back / length) : std::nullopt;
-            if (entry && (entry->point - s.points[v]).norm() < length) {
-                auto tip = deepest_on_ray(entry->point, back / length, surface,
-                                          length - (entry->point - s.points[v]).norm());
-                if (tip) tip = centre_in_cross_section(*tip, back, surface);
-                if (tip && (!medial || tip->radius > medial->radius)) medial = tip;
-            }
-        }
+        const std::optional<MedialPoint>& medial = inspection.medial;
         if (is_inside) {
             // Off-centre: moved only when the sphere there is clearly bigger than the node's and
             // near, holding the node (not the centre of some thicker part further in).
-            if (medial && surface.distance(s.points[v]) < recentre_factor * medial->radius &&
+            if (medial && inspection.distance < recentre_factor * medial->radius &&
                 (medial->point - s.points[v]).norm() <= recentre_reach * medial->radius) {
                 s.points[v] = medial->point;
                 s.radii[v] = medial->radius;
@@ -243,7 +282,10 @@ MovedInside move_nodes_inside(const Skeleton& skeleton,
         }
         const std::vector<int> neighbours = around;
         std::erase_if(s.edges, [&](const std::array<int, 2>& e) { return e[0] == v || e[1] == v; });
-        for (const int w : neighbours) std::erase(adjacency[w], v);
+        for (const int w : neighbours) {
+            std::erase(adjacency[w], v);
+            is_changed[w] = 1;
+        }
         adjacency[v].clear();
         if (is_inner) {
             s.edges.push_back({neighbours[0], neighbours[1]});
