@@ -19,6 +19,8 @@
 #include "skelhex/mesh/surface_repair.h"
 #include "skelhex/pipeline.h"
 #include "skelhex/quality/quality_report.h"
+#include "skelhex/stages/extract_skeleton.h"
+#include "skelhex/stages/move_nodes_inside.h"
 #include "skelhex/stages/project_to_surface.h"
 
 namespace skelhex {
@@ -124,6 +126,34 @@ TEST_F(Threads, whole_pipeline_projection_and_quality_do_not_depend_on_the_threa
         EXPECT_EQ(n_points_differing(run.projected.mesh.points, reference.projected.mesh.points), 0) << what;
         EXPECT_EQ(n_points_differing(run.mesh().points, reference.mesh().points), 0) << what;
         expect_same_quality(run.quality, reference.quality, what);
+    }
+}
+
+TEST_F(Threads, skeleton_extraction_and_moving_nodes_inside_do_not_depend_on_the_thread_count)
+{
+    const Example example = bent_tube();
+    const SurfaceIndex index(example.surface);
+    // Every other node pushed off the axis by 1.2 radii, out of the tube: each is moved back in.
+    Skeleton off_axis = example.skeleton;
+    for (std::size_t v = 1; v < off_axis.points.size(); v += 2)
+        off_axis.points[v].y() += 1.2 * off_axis.radii[v];
+
+    set_thread_count(1);
+    const ExtractedSkeleton extracted = extract_skeleton(example.surface);
+    const MovedInside moved = move_nodes_inside(off_axis, index);
+    ASSERT_GE(moved.n_moved, 10);
+    for (int n_threads : {2, 3}) {
+        set_thread_count(n_threads);
+        const std::string what = std::to_string(n_threads) + " threads";
+        if (n_threads == 3) {  // the flow is the slow part: once is enough
+            const ExtractedSkeleton e = extract_skeleton(example.surface);
+            EXPECT_EQ(n_points_differing(e.skeleton.points, extracted.skeleton.points), 0) << what;
+            EXPECT_EQ(e.skeleton.edges, extracted.skeleton.edges) << what;
+        }
+        const MovedInside m = move_nodes_inside(off_axis, index);
+        EXPECT_EQ(n_points_differing(m.skeleton.points, moved.skeleton.points), 0) << what;
+        EXPECT_EQ(m.skeleton.radii, moved.skeleton.radii) << what;
+        EXPECT_EQ(m.n_moved, moved.n_moved) << what;
     }
 }
 
