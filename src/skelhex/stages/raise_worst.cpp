@@ -55,6 +55,22 @@ public:
           points_(mesh.points)
     {
         for (size_t k = 0; k < movers_.size(); ++k) slot_[movers_[k].point] = static_cast<int>(k);
+        // Per mover, its corners among the hexes measured, in hex order (CSR).
+        mover_first_.assign(movers_.size() + 1, 0);
+        for (int h : hexes) {
+            for (int v : mesh.hexes[h]) {
+                if (slot_[v] >= 0) ++mover_first_[slot_[v] + 1];
+            }
+        }
+        for (size_t k = 0; k < movers_.size(); ++k) mover_first_[k + 1] += mover_first_[k];
+        mover_corner_.resize(mover_first_.back());
+        std::vector<int> fill(mover_first_.begin(), mover_first_.end() - 1);
+        for (size_t i = 0; i < hexes.size(); ++i) {
+            for (int lv = 0; lv < 8; ++lv) {
+                const int k = slot_[mesh.hexes[hexes[i]][lv]];
+                if (k >= 0) mover_corner_[fill[k]++] = static_cast<int>(8 * i + lv);
+            }
+        }
         n_variables_ = movers_.empty() ? 0 : movers_.back().offset + movers_.back().basis.cols();
         double sum = 0;
         for (int h : hexes) {
@@ -143,11 +159,15 @@ public:
         parallel_for(n, [&](size_t begin, size_t end) {
             for (size_t i = begin; i < end; ++i) corner_gradients(i);
         });
+        // Each mover's corners in hex order, as a loop over the hexes would add them: the same
+        // bits, with the movers in parallel.
         grad.setZero(x.size());
-        for (size_t i = 0; i < n; ++i) {
-            for (int lv = 0; lv < 8; ++lv)
-                add_gradient(grad, mesh_.hexes[hexes_[i]][lv], -corner_grad_[8 * i + lv]);
-        }
+        parallel_for(movers_.size(), [&](size_t begin, size_t end) {
+            for (size_t k = begin; k < end; ++k) {
+                for (int c = mover_first_[k]; c < mover_first_[k + 1]; ++c)
+                    add_gradient(grad, movers_[k].point, -corner_grad_[mover_corner_[c]]);
+            }
+        });
         // A scaled Jacobian does not see an edge shrink: a penalty keeps every edge above half
         // its length and above its floor (or its length, when shorter).
         for (const Edge& e : edges_) {
@@ -250,6 +270,7 @@ private:
     const std::vector<int>& hexes_;
     const RaiseWorstOptions& options_;
     std::vector<int> slot_;  ///< per point, its index in movers_ or -1
+    std::vector<int> mover_first_, mover_corner_;  ///< per mover, its corners 8 i + lv
     std::vector<Vec3> points_;
     int n_variables_ = 0;
     double band_unit_ = 1;  ///< the mean edge length of the hexes measured
