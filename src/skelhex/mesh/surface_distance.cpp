@@ -3,6 +3,7 @@
 #include "skelhex/mesh/surface_distance.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -41,17 +42,27 @@ Samples sample_surface(const TriMesh& mesh, int n_samples, std::mt19937_64& gene
     Samples result;
     std::vector<Vec3>& samples = result.points;
     if (total > 0) {
-        samples.reserve(static_cast<std::size_t>(std::max(n_samples, 0)) + mesh.points.size());
-        for (int i = 0; i < n_samples; ++i) {
-            const double pick = uniform(generator) * total;
-            const auto it = std::upper_bound(cumulative_area.begin(), cumulative_area.end(), pick);
-            const auto& t = mesh.triangles[std::min<std::size_t>(it - cumulative_area.begin(),
-                                                                 mesh.triangles.size() - 1)];
-            const double r1 = std::sqrt(uniform(generator));
-            const double r2 = uniform(generator);
-            samples.push_back((1 - r1) * mesh.points[t[0]] + r1 * (1 - r2) * mesh.points[t[1]] +
-                              r1 * r2 * mesh.points[t[2]]);
+        // The random numbers in sequence, the samples from them in parallel.
+        const std::size_t n = static_cast<std::size_t>(std::max(n_samples, 0));
+        std::vector<std::array<double, 3>> draws(n);
+        for (auto& [pick, r1, r2] : draws) {
+            pick = uniform(generator) * total;
+            r1 = std::sqrt(uniform(generator));
+            r2 = uniform(generator);
         }
+        samples.resize(n);
+        parallel_for(n, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) {
+                const auto& [pick, r1, r2] = draws[i];
+                const auto it =
+                    std::upper_bound(cumulative_area.begin(), cumulative_area.end(), pick);
+                const auto& t = mesh.triangles[std::min<std::size_t>(
+                    it - cumulative_area.begin(), mesh.triangles.size() - 1)];
+                samples[i] = (1 - r1) * mesh.points[t[0]] + r1 * (1 - r2) * mesh.points[t[1]] +
+                             r1 * r2 * mesh.points[t[2]];
+            }
+        });
+        samples.reserve(n + mesh.points.size());
         result.n_area = samples.size();
     }
     std::vector<char> used(mesh.points.size(), 0);
@@ -92,13 +103,15 @@ std::vector<int> spatial_order(const std::vector<Vec3>& points)
     const double extent = std::max((hi - lo).maxCoeff(), 1e-300);
     const double scale = static_cast<double>((1 << 21) - 1) / extent;
     std::vector<std::pair<std::uint64_t, int>> keyed(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        const Vec3 q = (points[i] - lo) * scale;
-        keyed[i] = {
-            morton_code(static_cast<std::uint64_t>(q.x()), static_cast<std::uint64_t>(q.y()),
-                        static_cast<std::uint64_t>(q.z())),
-            static_cast<int>(i)};
-    }
+    parallel_for(points.size(), [&](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            const Vec3 q = (points[i] - lo) * scale;
+            keyed[i] = {
+                morton_code(static_cast<std::uint64_t>(q.x()), static_cast<std::uint64_t>(q.y()),
+                            static_cast<std::uint64_t>(q.z())),
+                static_cast<int>(i)};
+        }
+    });
     std::sort(keyed.begin(), keyed.end());
     std::vector<int> order(points.size());
     for (std::size_t i = 0; i < keyed.size(); ++i) order[i] = keyed[i].second;
