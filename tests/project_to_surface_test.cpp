@@ -102,6 +102,16 @@ double surface_to_boundary(const HexMesh& mesh, const TriMesh& surface)
     return surface_distance(surface, boundary).max_a_to_b;
 }
 
+// The 4x4x4 grid of spacing 0.2 about the origin projected onto the surface, rays from the
+// origin.
+ProjectedMesh project_grid(const TriMesh& surface, const SurfaceIndex& index,
+                           const ProjectionOptions& options = {})
+{
+    const HexMesh grid = grid_near_origin(0.2);
+    return project_to_surface(grid, std::vector<Vec3>(grid.points.size(), Vec3::Zero()), surface,
+                              index, options);
+}
+
 TEST(ProjectToSurface, far_samples_pull_the_boundary_up_a_spike)
 {
     // The pole of the sphere pulled out to z = 2: the matching draws the boundary of a 4x4x4
@@ -111,13 +121,10 @@ TEST(ProjectToSurface, far_samples_pull_the_boundary_up_a_spike)
         if ((p - Vec3(0, 0, 1)).norm() < 1e-12) p = Vec3(0, 0, 2);
     }
     const SurfaceIndex index(spiked);
-    HexMesh grid = grid_near_origin(0.2);
-    const std::vector<Vec3> origin(grid.points.size(), Vec3::Zero());
-
     ProjectionOptions even;
     even.far_pull = 0;
-    const ProjectedMesh plain = project_to_surface(grid, origin, spiked, index, even);
-    const ProjectedMesh pulled = project_to_surface(grid, origin, spiked, index);
+    const ProjectedMesh plain = project_grid(spiked, index, even);
+    const ProjectedMesh pulled = project_grid(spiked, index);
     const double gap_plain = surface_to_boundary(plain.mesh, spiked);
     const double gap_pulled = surface_to_boundary(pulled.mesh, spiked);
     EXPECT_LT(gap_pulled, 0.95 * gap_plain) << gap_plain << " " << gap_pulled;
@@ -133,13 +140,10 @@ TEST(ProjectToSurface, a_fine_surface_is_matched_as_closely_through_merged_sampl
         if (p.z() > 0) p.z() += 0.8 * std::max(0.0, 1 - p.head<2>().norm() / 0.35);
     }
     const SurfaceIndex index(spiked);
-    HexMesh grid = grid_near_origin(0.2);
-    const std::vector<Vec3> origin(grid.points.size(), Vec3::Zero());
-
     ProjectionOptions every;
     every.match_samples_per_triangle = 0;
-    const ProjectedMesh all = project_to_surface(grid, origin, spiked, index, every);
-    const ProjectedMesh merged = project_to_surface(grid, origin, spiked, index);
+    const ProjectedMesh all = project_grid(spiked, index, every);
+    const ProjectedMesh merged = project_grid(spiked, index);
     EXPECT_EQ(all.stats.n_match_samples, static_cast<int>(spiked.triangles.size()));
     EXPECT_GT(merged.stats.n_match_samples, 4 * 192);
     EXPECT_LT(merged.stats.n_match_samples, 16 * 192);
@@ -150,9 +154,9 @@ TEST(ProjectToSurface, a_fine_surface_is_matched_as_closely_through_merged_sampl
     // .74 with only 8 samples in all).
     ProjectionOptions unmatched;
     unmatched.match_iterations = 0;
-    EXPECT_LT(gap_all,
-              0.8 * surface_to_boundary(
-                        project_to_surface(grid, origin, spiked, index, unmatched).mesh, spiked));
+    const double gap_unmatched =
+        surface_to_boundary(project_grid(spiked, index, unmatched).mesh, spiked);
+    EXPECT_LT(gap_all, 0.8 * gap_unmatched);
 }
 
 TEST(ProjectToSurface, quads_folded_by_the_rays_are_relaxed_flat)

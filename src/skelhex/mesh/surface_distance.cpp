@@ -50,6 +50,7 @@ Samples sample_surface(const TriMesh& mesh, int n_samples, std::mt19937_64& gene
             r1 = std::sqrt(uniform(generator));
             r2 = uniform(generator);
         }
+        samples.reserve(n + mesh.points.size());
         samples.resize(n);
         parallel_for(n, [&](std::size_t begin, std::size_t end) {
             for (std::size_t i = begin; i < end; ++i) {
@@ -62,7 +63,6 @@ Samples sample_surface(const TriMesh& mesh, int n_samples, std::mt19937_64& gene
                              r1 * r2 * mesh.points[t[2]];
             }
         });
-        samples.reserve(n + mesh.points.size());
         result.n_area = samples.size();
     }
     std::vector<char> used(mesh.points.size(), 0);

@@ -236,8 +236,7 @@ MovedInside move_nodes_inside(const Skeleton& skeleton,
             is_changed[v] ? inspect(skeleton, v, adjacency[v], surface, recentre_factor)
                           : inspections[v];
         if (!inspection.must_move) continue;
-        const bool is_inside = inspection.is_inside;
-        if (!is_inside) {
+        if (!inspection.is_inside) {
             const double outside = inspection.distance / surface.bbox_diagonal();
             if (outside > max_node_outside) {
                 std::ostringstream message;
@@ -253,7 +252,7 @@ MovedInside move_nodes_inside(const Skeleton& skeleton,
         }
         const std::vector<int>& around = adjacency[v];
         const std::optional<MedialPoint>& medial = inspection.medial;
-        if (is_inside) {
+        if (inspection.is_inside) {
             // Off-centre: moved only when the sphere there is clearly bigger than the node's and
             // near, holding the node (not the centre of some thicker part further in).
             if (medial && inspection.distance < recentre_factor * medial->radius &&

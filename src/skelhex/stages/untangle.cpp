@@ -1264,7 +1264,7 @@ UntangleResult untangle(const HexMesh& mesh,
     // perturbed skeletons, 9 such runs took 21 to 100 outer iterations (DINOPET through
     // extraction 4.9 s) and none ended valid; the untangling had released those points because
     // held on S they could not untangle.
-    auto snap_and_hold = [&](bool only_if_valid) {
+    auto snap_and_hold = [&]() {
         if (!options.final_projection) return;
         HexMesh projected = best.mesh;
         std::vector<bool> released(n_points, false);
@@ -1273,7 +1273,8 @@ UntangleResult untangle(const HexMesh& mesh,
             held[v] = surface.on_surface[v] && !is_locked[v];
             if (held[v]) projected.points[v] = surface.closest_on_surface(projected.points[v]).point;
         }
-        if (only_if_valid && summarise(scaled_jacobians(projected)).n_inverted > 0) return;
+        const bool valid = best.stats.n_inverted_after == 0;
+        if (valid && summarise(scaled_jacobians(projected)).n_inverted > 0) return;
         UntangleResult held_run =
             run(projected, held, grow_by_rings(best.mesh, released, active_rings), options);
         const bool fair = held_run.stats.min_sj_after >= options.release_below_sj;
@@ -1315,7 +1316,7 @@ UntangleResult untangle(const HexMesh& mesh,
         }
     };
     if (best.stats.n_inverted_after == 0) {
-        if (any_released) snap_and_hold(true);
+        if (any_released) snap_and_hold();
         if (best.stats.n_released_points > 0) snap_where_harmless(best);
         // A valid mesh whose worst hexes are poor: release the surface around them once (more
         // rounds raise the minimum little and cost the fit to S).
@@ -1339,7 +1340,7 @@ UntangleResult untangle(const HexMesh& mesh,
     UntangleResult free_run =
         run(mesh, std::vector<bool>(n_points, false), {}, without_stall_stop(options));
     if (free_run.stats.n_inverted_after < best.stats.n_inverted_after) best = std::move(free_run);
-    snap_and_hold(false);
+    snap_and_hold();
     return finish(std::move(best));
 }
 
