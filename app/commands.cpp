@@ -69,6 +69,8 @@ CheckedSkeleton load_skeleton(const std::string& path)
 int run_mesh(const MeshCommand& command)
 {
     set_thread_count(command.threads);
+    check_hex_mesh_output(command.output);
+    if (!command.stats.empty()) check_can_write(command.stats);
     const RepairedSurface surface = load_surface(command.surface);
     std::optional<Skeleton> skeleton;
     if (!command.skeleton.empty()) skeleton = load_skeleton(command.skeleton).skeleton;
@@ -99,6 +101,7 @@ int run_mesh(const MeshCommand& command)
 
 int run_skeleton(const SkeletonCommand& command)
 {
+    check_skeleton_output(command.output);
     const RepairedSurface surface = load_surface(command.surface);
     const SurfaceIndex index(surface.mesh);
     Skeleton input;
@@ -129,6 +132,7 @@ int run_skeleton(const SkeletonCommand& command)
 int run_quality(const QualityCommand& command)
 {
     set_thread_count(command.threads);
+    if (!command.json.empty()) check_can_write(command.json);
     Timer timer;
     const HexMesh mesh = read_hex_mesh(command.mesh);
     log_info("mesh " + command.mesh + ": " + std::to_string(mesh.hexes.size()) + " hexes");

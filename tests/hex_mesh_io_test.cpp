@@ -312,6 +312,18 @@ TEST(HexMeshIo, rejects_unknown_extension_listing_supported_ones)
     EXPECT_THROW(read_hex_mesh(write_text("grid.off", "OFF\n")), IoError);
 }
 
+TEST(HexMeshIo, an_output_is_checked_without_leaving_a_file)
+{
+    const fs::path dir = test::temp_dir();
+    EXPECT_NO_THROW(check_hex_mesh_output(dir / "checked.mesh"));
+    EXPECT_FALSE(fs::exists(dir / "checked.mesh"));
+    EXPECT_FALSE(fs::exists(dir / "checked.mesh.partial"));
+    EXPECT_THROW(check_hex_mesh_output(dir / "checked.obj"), IoError);
+    EXPECT_THROW(check_hex_mesh_output(dir / "no_such_folder" / "checked.mesh"), IoError);
+    fs::create_directories(dir / "folder.mesh");
+    EXPECT_THROW(check_hex_mesh_output(dir / "folder.mesh"), IoError);
+}
+
 TEST(HexMeshIo, rejects_field_of_wrong_size_and_writes_nothing)
 {
     const fs::path path = test::temp_dir() / "grid.vtk";

@@ -82,6 +82,43 @@ TEST(HostileInput, every_bad_hex_mesh_gets_a_clear_error)
     }
 }
 
+TEST(HostileInput, an_output_that_cannot_be_written_fails_before_the_work)
+{
+    const fs::path skeleton = fs::path(SKELHEX_SOURCE_DIR) / "examples" / "bent_tube.skel";
+    const fs::path missing = test::temp_dir() / "no_such_folder";
+    const fs::path mesh = test::temp_dir() / "tube.mesh";
+    const std::string surface_and_skeleton =
+        test::quoted(good_surface) + " " + test::quoted(skeleton);
+    struct Case {
+        std::string arguments;
+        std::string says;
+    };
+    const std::vector<Case> cases = {
+        {"mesh " + surface_and_skeleton + " -o " + test::quoted(missing / "tube.mesh"),
+         "no folder"},
+        {"mesh " + surface_and_skeleton + " -o " + test::quoted(test::temp_dir() / "tube.xyz"),
+         "unknown hex mesh extension"},
+        {"mesh " + surface_and_skeleton + " -o " + test::quoted(mesh) + " --stats " +
+             test::quoted(missing / "stats.json"),
+         "no folder"},
+        {"skeleton " + test::quoted(good_surface) + " -o " + test::quoted(missing / "tube.skel"),
+         "no folder"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.arguments);
+        // Not quiet: had the surface been read first, its line would be in the output.
+        const auto result =
+            test::run_command(test::quoted(SKELHEX_CLI) + " " + c.arguments + " 2>&1 >/dev/null");
+        EXPECT_EQ(result.exit_code, 2) << result.output;
+        EXPECT_NE(result.output.find("error: cannot write"), std::string::npos) << result.output;
+        EXPECT_NE(result.output.find(c.says), std::string::npos) << result.output;
+        EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1)
+            << "nothing but the error expected: " << result.output;
+    }
+    EXPECT_FALSE(fs::exists(mesh));
+    EXPECT_FALSE(fs::exists(missing));
+}
+
 TEST(HostileInput, a_skeleton_that_does_not_fit_its_surface_fails_cleanly)
 {
     // block.skel belongs to another copy of the block (the data README): every node lies

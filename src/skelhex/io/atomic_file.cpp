@@ -2,8 +2,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "skelhex/io/atomic_file.h"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <locale>
+#include <string>
 
 #include "skelhex/core/error.h"
 
@@ -40,6 +43,29 @@ void write_file_atomically(const std::filesystem::path& path,
 void write_text_file(const std::filesystem::path& path, const std::string& text)
 {
     write_file_atomically(path, [&](std::ostream& out) { out << text; });
+}
+
+void check_can_write(const std::filesystem::path& path)
+{
+    const std::filesystem::path folder =
+        path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+    std::error_code error;
+    if (!std::filesystem::is_directory(folder, error)) {
+        throw IoError("cannot write " + path.string() + ": no folder " + folder.string());
+    }
+    if (std::filesystem::is_directory(path, error)) {
+        throw IoError("cannot write " + path.string() + ": it is a folder");
+    }
+    // The temporary that the write itself would create, created and removed at once.
+    std::filesystem::path temp = path;
+    temp += ".partial";
+    errno = 0;
+    if (!std::ofstream(temp, std::ios::binary | std::ios::trunc)) {
+        const int err = errno;
+        throw IoError("cannot write " + path.string() +
+                      (err ? std::string(": ") + std::strerror(err) : std::string()));
+    }
+    std::filesystem::remove(temp, error);
 }
 
 }  // namespace skelhex

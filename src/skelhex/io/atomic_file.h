@@ -18,4 +18,8 @@ void write_file_atomically(const std::filesystem::path& path,
 /// Writes text to a file atomically. Throws IoError.
 void write_text_file(const std::filesystem::path& path, const std::string& text);
 
+/// Throws IoError unless a file can be created at path: a command checks its outputs before
+/// the work, rather than fail to write them after it.
+void check_can_write(const std::filesystem::path& path);
+
 }  // namespace skelhex

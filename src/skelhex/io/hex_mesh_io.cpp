@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "skelhex/core/error.h"
+#include "skelhex/io/atomic_file.h"
 
 namespace skelhex {
 
@@ -1537,11 +1538,7 @@ void write_gmsh(Writer& out, const HexMesh& mesh, const std::vector<CellField>& 
     }
 }
 
-}  // namespace
-
-void write_hex_mesh(const std::filesystem::path& path,
-                    const HexMesh& mesh,
-                    const std::vector<CellField>& fields)
+Format output_format(const fs::path& path)
 {
     const std::optional<Format> format = format_of(path);
     if (!format) {
@@ -1549,6 +1546,22 @@ void write_hex_mesh(const std::filesystem::path& path,
                       path.extension().string() +
                       "' (supported: " + std::string(supported_extensions) + ")");
     }
+    return *format;
+}
+
+}  // namespace
+
+void check_hex_mesh_output(const std::filesystem::path& path)
+{
+    output_format(path);
+    check_can_write(path);
+}
+
+void write_hex_mesh(const std::filesystem::path& path,
+                    const HexMesh& mesh,
+                    const std::vector<CellField>& fields)
+{
+    const Format format = output_format(path);
     for (const CellField& field : fields) {
         if (field.values.size() != mesh.hexes.size()) {
             throw InputError("cannot write " + path.string() + ": cell field '" + field.name +
@@ -1568,7 +1581,7 @@ void write_hex_mesh(const std::filesystem::path& path,
         }
     }
     write_atomically(path, [&](Writer& out) {
-        switch (*format) {
+        switch (format) {
             case Format::medit:
                 write_medit(out, mesh, fields);
                 break;

@@ -25,6 +25,10 @@ void write_hex_mesh(const std::filesystem::path& path,
                     const HexMesh& mesh,
                     const std::vector<CellField>& fields = {});
 
+/// Throws IoError, as write_hex_mesh would, when path has no hex mesh extension or no file can
+/// be created there.
+void check_hex_mesh_output(const std::filesystem::path& path);
+
 /// Reads the hexahedra of a .mesh, .vtk, .vtu or .msh file (other elements are skipped; VTK
 /// voxels become hexes). ASCII only: legacy .vtk in the classic or the 5.1 OFFSETS layout,
 /// .vtu with format="ascii" arrays, Gmsh 4.1 or 2.2. Vertices that no hex uses may be NaN.

@@ -16,6 +16,7 @@
 #include <unordered_set>
 
 #include "skelhex/core/error.h"
+#include "skelhex/io/atomic_file.h"
 
 namespace skelhex {
 
@@ -696,6 +697,16 @@ void write_atomically(const fs::path& path, const std::string& text)
     }
 }
 
+std::string output_extension(const fs::path& path)
+{
+    const std::string ext = lower_extension(path);
+    if (ext != ".skel" && ext != ".obj") {
+        throw IoError(path.string() + ": cannot write skeleton format " + excerpt(ext) +
+                      " (supported: " + std::string(supported_write) + ")");
+    }
+    return ext;
+}
+
 }  // namespace
 
 SkeletonRead read_skeleton(const std::filesystem::path& path)
@@ -723,13 +734,15 @@ SkeletonRead read_skeleton(const std::filesystem::path& path)
     return result;
 }
 
+void check_skeleton_output(const std::filesystem::path& path)
+{
+    output_extension(path);
+    check_can_write(path);
+}
+
 void write_skeleton(const std::filesystem::path& path, const Skeleton& skeleton)
 {
-    const std::string ext = lower_extension(path);
-    if (ext != ".skel" && ext != ".obj") {
-        throw IoError(path.string() + ": cannot write skeleton format " + excerpt(ext) +
-                      " (supported: " + std::string(supported_write) + ")");
-    }
+    const std::string ext = output_extension(path);
     check_writable(path, skeleton);
     write_atomically(path, ext == ".skel" ? skel_text(skeleton) : obj_text(skeleton));
 }

@@ -32,4 +32,8 @@ SkeletonRead read_skeleton(const std::filesystem::path& path);
 /// refers to a node that does not exist.
 void write_skeleton(const std::filesystem::path& path, const Skeleton& skeleton);
 
+/// Throws IoError, as write_skeleton would, when path has no skeleton extension it writes or no
+/// file can be created there.
+void check_skeleton_output(const std::filesystem::path& path);
+
 }  // namespace skelhex
