@@ -38,10 +38,11 @@ struct PipelineOptions {
     PillowOptions pillow;
     UntangleOptions untangle;
     RaiseWorstOptions raise_worst;  ///< rounds = 0 leaves the untangled mesh as it is
-    /// The final report's distance to the surface. 50 000 samples a side: on the shared models
-    /// the same Hausdorff distance as with hexcheck's 200 000, the mean within 1 %, at a third
-    /// of the time.
-    SurfaceDistanceOptions report_distance{.n_samples = 50000};
+    /// The final report's distance to the surface. 20 000 random samples a side, besides every
+    /// vertex of both: on the 17 shared models, against hexcheck's 200 000, the mean is within
+    /// 2.1 % and the Hausdorff distance within 5.4 % (with 50 000: 2.2 % and 4.7 %), at half the
+    /// time of 50 000.
+    SurfaceDistanceOptions report_distance{.n_samples = 20000};
 };
 
 /// What a stage did: for the progress line, the report and --stats.
