@@ -4,10 +4,8 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cerrno>
 #include <charconv>
-#include <chrono>
 #include <climits>
 #include <cstddef>
 #include <fstream>
@@ -1268,7 +1266,7 @@ HexMesh read_gmsh(const Source& src)
 /// Buffered text output; numbers are formatted with std::to_chars (locale-independent).
 class Writer {
 public:
-    explicit Writer(std::ofstream& file) : file_(file) { buffer_.reserve(buffer_size + 256); }
+    explicit Writer(std::ostream& file) : file_(file) { buffer_.reserve(buffer_size + 256); }
 
     Writer& operator<<(std::string_view s)
     {
@@ -1305,58 +1303,26 @@ public:
 
     void flush()
     {
+        // A failed stream ignores the rest; write_file_atomically reports it once closed.
         file_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
         buffer_.clear();
-        if (!file_) throw IoError("write failed");
     }
 
 private:
     static constexpr std::size_t buffer_size = 1 << 20;
-    std::ofstream& file_;
+    std::ostream& file_;
     std::string buffer_;
 };
 
-/// A fresh name next to `path` for the temporary file.
-fs::path temporary_path(const fs::path& path)
-{
-    static std::atomic<unsigned long long> counter{0};
-    const auto ticks = static_cast<unsigned long long>(
-        std::chrono::steady_clock::now().time_since_epoch().count());
-    const unsigned long long id = ticks * 1000003ULL + counter.fetch_add(1);
-    return path.parent_path() /
-           ("." + path.filename().string() + "." + std::to_string(id) + ".tmp");
-}
-
-/// Writes to a temporary file in the same directory, then renames it over `path`.
+/// Writes through a Writer to a temporary file in the same folder, then renames it over `path`.
 template <typename Body>
 void write_atomically(const fs::path& path, Body&& body)
 {
-    const fs::path tmp = temporary_path(path);
-    std::ofstream file(tmp, std::ios::binary | std::ios::trunc);
-    if (!file) throw IoError("cannot write " + path.string() + ": " + errno_message(errno));
-    const auto discard = [&] {
-        if (file.is_open()) file.close();
-        std::error_code ignored;
-        fs::remove(tmp, ignored);
-    };
-    try {
+    write_file_atomically(path, [&](std::ostream& file) {
         Writer out(file);
         body(out);
         out.flush();
-        file.close();
-        if (file.fail()) throw IoError("write failed");
-        fs::rename(tmp, path);
-    } catch (const fs::filesystem_error& e) {
-        discard();
-        throw IoError("cannot write " + path.string() + ": " + e.code().message());
-    } catch (const IoError& e) {
-        discard();
-        throw IoError("cannot write " + path.string() + ": " + e.what() + " (" +
-                      errno_message(errno) + ")");
-    } catch (...) {
-        discard();
-        throw;
-    }
+    });
 }
 
 /// A field name without blanks or control characters (legacy VTK).

@@ -9,7 +9,6 @@
 #include <cstdint>
 #include <fstream>
 #include <optional>
-#include <random>
 #include <string_view>
 #include <system_error>
 #include <unordered_map>
@@ -661,42 +660,6 @@ std::string obj_text(const Skeleton& skeleton)
     return text;
 }
 
-std::string random_suffix()
-{
-    std::random_device device;
-    std::uniform_int_distribution<std::uint32_t> digit(0, 15);
-    std::string suffix;
-    for (int i = 0; i < 12; ++i) suffix += "0123456789abcdef"[digit(device)];
-    return suffix;
-}
-
-// A reader never sees a half-written file: write a sibling temporary, then rename it over.
-void write_atomically(const fs::path& path, const std::string& text)
-{
-    fs::path temp = path;
-    temp.replace_filename("." + path.filename().string() + ".tmp-" + random_suffix());
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-        throw IoError(path.string() + ": cannot create " + temp.string() + ": " +
-                      errno_message(errno));
-    }
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    std::error_code ec;
-    if (!out) {
-        const std::string reason = errno_message(errno);
-        fs::remove(temp, ec);
-        throw IoError(path.string() + ": write error: " + reason);
-    }
-    fs::rename(temp, path, ec);
-    if (ec) {
-        std::error_code ignored;
-        fs::remove(temp, ignored);
-        throw IoError(path.string() + ": cannot replace with " + temp.string() + ": " +
-                      ec.message());
-    }
-}
-
 std::string output_extension(const fs::path& path)
 {
     const std::string ext = lower_extension(path);
@@ -744,7 +707,7 @@ void write_skeleton(const std::filesystem::path& path, const Skeleton& skeleton)
 {
     const std::string ext = output_extension(path);
     check_writable(path, skeleton);
-    write_atomically(path, ext == ".skel" ? skel_text(skeleton) : obj_text(skeleton));
+    write_text_file(path, ext == ".skel" ? skel_text(skeleton) : obj_text(skeleton));
 }
 
 }  // namespace skelhex
