@@ -314,10 +314,11 @@ TEST(HexMeshIo, rejects_unknown_extension_listing_supported_ones)
 
 TEST(HexMeshIo, an_output_is_checked_without_leaving_a_file)
 {
-    const fs::path dir = test::temp_dir();
+    const fs::path dir = test::temp_dir() / "checked_output";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
     EXPECT_NO_THROW(check_hex_mesh_output(dir / "checked.mesh"));
-    EXPECT_FALSE(fs::exists(dir / "checked.mesh"));
-    EXPECT_FALSE(fs::exists(dir / "checked.mesh.partial"));
+    EXPECT_TRUE(fs::is_empty(dir)) << "the check left a file behind";
     EXPECT_THROW(check_hex_mesh_output(dir / "checked.obj"), IoError);
     EXPECT_THROW(check_hex_mesh_output(dir / "no_such_folder" / "checked.mesh"), IoError);
     fs::create_directories(dir / "folder.mesh");

@@ -604,7 +604,7 @@ Skeleton read_obj(const Reporter& report, const std::vector<Line>& lines)
 // ------------------------------------------------------------------------------------------
 // Writing
 
-void check_writable(const fs::path& path, const Skeleton& skeleton)
+void check_edge_ends(const fs::path& path, const Skeleton& skeleton)
 {
     const int n_nodes = static_cast<int>(skeleton.points.size());
     for (std::size_t e = 0; e < skeleton.edges.size(); ++e) {
@@ -706,7 +706,7 @@ void check_skeleton_output(const std::filesystem::path& path)
 void write_skeleton(const std::filesystem::path& path, const Skeleton& skeleton)
 {
     const std::string ext = output_extension(path);
-    check_writable(path, skeleton);
+    check_edge_ends(path, skeleton);
     write_text_file(path, ext == ".skel" ? skel_text(skeleton) : obj_text(skeleton));
 }
 
