@@ -23,12 +23,19 @@ std::unique_ptr<tbb::task_arena> arena;
 // Raises TBB's cap of one thread per core when more threads are asked for.
 std::unique_ptr<tbb::global_control> oversubscription;
 
+// glibc reads sysfs on every call, and the polish makes thousands of short parallel loops.
+int core_count()
+{
+    static const int n = static_cast<int>(std::max(std::thread::hardware_concurrency(), 1u));
+    return n;
+}
+
 tbb::task_arena& current_arena(int n_threads)
 {
     const std::lock_guard lock(arena_mutex);
     if (arena && arena->max_concurrency() == n_threads) return *arena;
     oversubscription.reset();
-    if (n_threads > static_cast<int>(std::thread::hardware_concurrency())) {
+    if (n_threads > core_count()) {
         oversubscription = std::make_unique<tbb::global_control>(
             tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(n_threads));
     }
@@ -46,7 +53,7 @@ void set_thread_count(int n_threads)
 int thread_count()
 {
     if (requested_threads > 0) return requested_threads;
-    return static_cast<int>(std::max(std::thread::hardware_concurrency(), 1u));
+    return core_count();
 }
 
 void parallel_for(std::size_t n, const std::function<void(std::size_t begin, std::size_t end)>& body)
