@@ -741,21 +741,18 @@ private:
                     !(point_quality(pos, v, nullptr, nullptr, scratch) > q0 + min_gain)) {
                     return false;
                 }
-                double new_min = std::numeric_limits<double>::infinity();
+                const double lowest = raise_mean_ ? std::min(old_min, floor_) : old_min;
                 double new_sum = 0;
                 for (int k = first_[v]; k < first_[v + 1]; ++k) {
                     const auto [h, lv] = incident_[k];
                     const double s = scaled_jacobian(corners_of(pos, h), frames_containing[lv],
                                                      scratch.fixed[k - first_[v]])
                                          .scaled;
-                    if (sj[h] > 0 && s <= 0) return false;
-                    new_min = std::min(new_min, s);
+                    if ((sj[h] > 0 && s <= 0) || !(s >= lowest)) return false;
                     new_sum += s;
                     scratch.new_sj[k - first_[v]] = s;
                 }
-                return raise_mean_ ? new_min >= std::min(old_min, floor_) &&
-                                         new_sum > old_sum + required_gain
-                                   : new_min >= old_min;
+                return !raise_mean_ || new_sum > old_sum + required_gain;
             };
             const bool on_plane = is_sliding_[v] && normal.squaredNorm() > 0;
             double t = 0.25 * length;
