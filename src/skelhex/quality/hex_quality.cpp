@@ -24,18 +24,35 @@ std::array<Vec3, 3> jacobian_frame(const std::array<Vec3, 8>& p, int i)
     return {p[f[1]] - p[f[0]], p[f[2]] - p[f[0]], p[f[3]] - p[f[0]]};
 }
 
+// a.squaredNorm() and a.dot(b.cross(c)) in scalars, with Eigen's order of operations (the
+// same bits): Eigen's packed dot of a cross product stored just before stalls on the store.
+inline double squared_norm(const Vec3& a)
+{
+    return a.x() * a.x() + a.y() * a.y() + a.z() * a.z();
+}
+
+inline double triple_product(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+    const double x = b.y() * c.z() - b.z() * c.y();
+    const double y = b.z() * c.x() - b.x() * c.z();
+    const double z = b.x() * c.y() - b.y() * c.x();
+    return a.x() * x + a.y() * y + a.z() * z;
+}
+
 // Adds the frames in the mask to the bound.
 void add_frames(const std::array<Vec3, 8>& p, unsigned mask, FramesBound& bound)
 {
+    FramesBound b = bound;  // in registers, not through the reference
     for (int i = 0; i < 9; ++i) {
         if (!(mask >> i & 1)) continue;
-        const auto [a, b, c] = jacobian_frame(p, i);
-        const double la = a.squaredNorm(), lb = b.squaredNorm(), lc = c.squaredNorm();
-        bound.min_length_sq = std::min({bound.min_length_sq, la, lb, lc});
-        bound.max_length_sq = std::max({bound.max_length_sq, la, lb, lc});
-        bound.length_sq_sum += la + lb + lc;
-        bound.min_sj = std::min(bound.min_sj, a.dot(b.cross(c)) / std::sqrt(la * lb * lc));
+        const auto [e0, e1, e2] = jacobian_frame(p, i);
+        const double l0 = squared_norm(e0), l1 = squared_norm(e1), l2 = squared_norm(e2);
+        b.min_length_sq = std::min({b.min_length_sq, l0, l1, l2});
+        b.max_length_sq = std::max({b.max_length_sq, l0, l1, l2});
+        b.length_sq_sum += l0 + l1 + l2;
+        b.min_sj = std::min(b.min_sj, triple_product(e0, e1, e2) / std::sqrt(l0 * l1 * l2));
     }
+    bound = b;
 }
 
 }  // namespace
