@@ -794,8 +794,8 @@ def main() -> int:
                     help="runs of each timing model (default 5)")
     ap.add_argument("--timing-models", default="cactus",
                     help="models repeated --repeat times (default: cactus)")
-    ap.add_argument("--repeat-others", type=int, default=1,
-                    help="runs of every other model (default 1)")
+    ap.add_argument("--repeat-others", type=int, default=3,
+                    help="runs of every other model (default 3: a median, on a shared machine)")
     ap.add_argument("--quick", action="store_true", help="1 run of every model")
     ap.add_argument("--variants", default="default,no-scaling",
                     help="comma-separated: default, no-scaling (= skelhex mesh "
