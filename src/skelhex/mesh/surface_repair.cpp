@@ -257,8 +257,18 @@ Analysis analyse(const TriMesh& mesh)
     }
     d.n_unreferenced_points = static_cast<int>(std::count(referenced.begin(), referenced.end(), 0));
 
-    std::vector<Side> sides;
-    sides.reserve(3 * static_cast<std::size_t>(n_triangles));
+    // The sides in the order of (key, triangle): bucketed by their lower end point, each
+    // bucket filled in triangle order and then sorted, which is far cheaper than one sort.
+    std::vector<int> bucket_first(n_points + 1, 0);
+    for (int t = 0; t < n_triangles; ++t) {
+        if (!has_sides[t]) continue;
+        for (int k = 0; k < 3; ++k) {
+            ++bucket_first[std::min(mesh.triangles[t][k], mesh.triangles[t][(k + 1) % 3]) + 1];
+        }
+    }
+    for (int v = 0; v < n_points; ++v) bucket_first[v + 1] += bucket_first[v];
+    std::vector<Side> sides(bucket_first.back());
+    std::vector<int> bucket_end(bucket_first.begin(), bucket_first.end() - 1);
     for (int t = 0; t < n_triangles; ++t) {
         if (!has_sides[t]) continue;
         for (int k = 0; k < 3; ++k) {
@@ -266,12 +276,15 @@ Analysis analyse(const TriMesh& mesh)
             const int v = mesh.triangles[t][(k + 1) % 3];
             const auto lo = static_cast<std::uint64_t>(std::min(u, v));
             const auto hi = static_cast<std::uint64_t>(std::max(u, v));
-            sides.push_back({(lo << 32) | hi, t, k, u < v});
+            sides[bucket_end[lo]++] = {(lo << 32) | hi, t, k, u < v};
         }
     }
-    std::sort(sides.begin(), sides.end(), [](const Side& a, const Side& b) {
-        return a.key != b.key ? a.key < b.key : a.triangle < b.triangle;
-    });
+    for (int v = 0; v < n_points; ++v) {
+        std::sort(sides.begin() + bucket_first[v], sides.begin() + bucket_first[v + 1],
+                  [](const Side& a, const Side& b) {
+                      return a.key != b.key ? a.key < b.key : a.triangle < b.triangle;
+                  });
+    }
 
     // Corners (3 t + k) of one vertex join when their triangles share a side through it; the
     // vertex is manifold when all its corners end up in one fan.
@@ -306,30 +319,23 @@ Analysis analyse(const TriMesh& mesh)
         i = j;
     }
 
-    std::vector<std::pair<int, int>> vertex_fan;
-    vertex_fan.reserve(3 * static_cast<std::size_t>(n_triangles));
-    std::vector<int> component_root;
-    component_root.reserve(n_triangles);
+    // A vertex is non-manifold when its corners fall in more than one fan.
+    std::vector<int> vertex_fan(n_points, -1);
+    std::vector<char> is_split(n_points, 0);
+    std::vector<int> component_size(n_triangles, 0);
     for (int t = 0; t < n_triangles; ++t) {
         if (!has_sides[t]) continue;
-        component_root.push_back(components.find(t));
-        for (int k = 0; k < 3; ++k)
-            vertex_fan.emplace_back(mesh.triangles[t][k], fans.find(3 * t + k));
-    }
-    std::sort(vertex_fan.begin(), vertex_fan.end());
-    vertex_fan.erase(std::unique(vertex_fan.begin(), vertex_fan.end()), vertex_fan.end());
-    for (std::size_t i = 0; i + 1 < vertex_fan.size(); ++i) {
-        if (vertex_fan[i].first == vertex_fan[i + 1].first &&
-            (i == 0 || vertex_fan[i - 1].first != vertex_fan[i].first)) {
-            ++d.n_nonmanifold_vertices;
+        ++component_size[components.find(t)];
+        for (int k = 0; k < 3; ++k) {
+            const int v = mesh.triangles[t][k];
+            const int fan = fans.find(3 * t + k);
+            if (vertex_fan[v] < 0) vertex_fan[v] = fan;
+            if (vertex_fan[v] != fan) is_split[v] = 1;
         }
     }
-    std::sort(component_root.begin(), component_root.end());
-    for (std::size_t i = 0; i < component_root.size();) {
-        std::size_t j = i;
-        while (j < component_root.size() && component_root[j] == component_root[i]) ++j;
-        analysis.component_sizes.push_back(static_cast<int>(j - i));
-        i = j;
+    d.n_nonmanifold_vertices = static_cast<int>(std::count(is_split.begin(), is_split.end(), 1));
+    for (int size : component_size) {
+        if (size > 0) analysis.component_sizes.push_back(size);
     }
     std::sort(analysis.component_sizes.rbegin(), analysis.component_sizes.rend());
     d.n_components = static_cast<int>(analysis.component_sizes.size());
