@@ -734,6 +734,8 @@ private:
                 if (!(direction.norm() > 1e-12)) break;
                 direction.normalize();
             }
+            // Every trial's floor: no hex around v may fall below it.
+            const double lowest = raise_mean_ ? std::min(old_min, floor_) : old_min;
             auto passes = [&](double required_gain) {
                 // Untangling comes first: a point of an inverted hex may move anywhere.
                 if (old_min > 0 && !keeps_edges(pos, v, start)) return false;
@@ -741,7 +743,6 @@ private:
                     !(point_quality(pos, v, nullptr, nullptr, scratch) > q0 + min_gain)) {
                     return false;
                 }
-                const double lowest = raise_mean_ ? std::min(old_min, floor_) : old_min;
                 double new_sum = 0;
                 for (int k = first_[v]; k < first_[v + 1]; ++k) {
                     const auto [h, lv] = incident_[k];
