@@ -15,6 +15,7 @@ add_executable(skelhex_tests
   skeleton_check_test.cpp
   split_levels_test.cpp
   pillow_test.cpp
+  pipeline_retry_test.cpp
   project_to_surface_test.cpp
   raise_worst_test.cpp
   resolution_scaling_test.cpp

@@ -9,6 +9,7 @@
 #include "skelhex/core/timer.h"
 #include "skelhex/mesh/hex_topology.h"
 #include "skelhex/mesh/surface_index.h"
+#include "skelhex/quality/hex_quality.h"
 #include "skelhex/stages/refine_structure.h"
 #include "skelhex/stages/smooth_interior.h"
 
@@ -19,12 +20,12 @@ class StageClock {
 public:
     StageClock(PipelineResult& result, const std::function<void(const StageReport&)>& on_stage)
         : result_(result), on_stage_(on_stage)
-    {
-    }
+    {}
 
     void done(const std::string& name, const std::string& summary)
     {
-        StageReport report{name, timer_.seconds(), static_cast<double>(peak_rss_bytes()) / (1 << 20), summary};
+        StageReport report{name, timer_.seconds(),
+                           static_cast<double>(peak_rss_bytes()) / (1 << 20), summary};
         result_.stages.push_back(report);
         if (on_stage_) on_stage_(report);
         timer_ = Timer();
@@ -43,6 +44,70 @@ std::string cat(const T&... parts)
     s.imbue(std::locale::classic());
     (s << ... << parts);
     return s.str();
+}
+
+/// The stages from the projection of the gridded structure to the optimisation, into r.
+void mesh_from_projection(const TubularStructure& gridded,
+                          const TriMesh& surface,
+                          const SurfaceIndex& index,
+                          const PipelineOptions& options,
+                          const ProjectionOptions& projection,
+                          PipelineResult& r,
+                          StageClock* clock)
+{
+    r.projected =
+        project_to_surface(gridded.mesh, gridded.point_origin, surface, index, projection);
+    const ProjectionStats& pj = r.projected.stats;
+    if (clock)
+        clock->done("projection",
+                    cat(pj.n_boundary_points, " boundary points, ", pj.n_closest_fallbacks,
+                        " by closest point, ", pj.n_folded_quads, " folded quads -> ",
+                        pj.n_folded_quads_left));
+
+    r.smoothed = smooth_interior(r.projected.mesh, r.projected.is_boundary);
+    if (clock) clock->done("interior smoothing", cat(r.smoothed.points.size(), " points"));
+
+    std::vector<bool> on_surface = r.projected.is_boundary;
+    if (options.use_pillow) {
+        r.pillowed = pillow(r.smoothed, options.pillow);
+        on_surface.assign(r.pillowed.mesh.points.size(), false);
+        for (int copy : r.pillowed.point_copy) {
+            if (copy != no_index) on_surface[copy] = true;
+        }
+        if (clock) clock->done("pillowing", cat(r.pillowed.layer_owner.size(), " hexes added"));
+    } else {
+        r.pillowed = {r.smoothed, {}, std::vector<int>(r.smoothed.points.size(), no_index)};
+    }
+
+    const HexMesh& start = r.pillowed.mesh;
+    SurfaceAttraction attraction;
+    attraction.on_surface = on_surface;
+    attraction.closest_on_surface = [&index](const Vec3& p) {
+        const auto foot = index.closest_point(p);
+        return UntangleSurfacePoint{foot.point, index.triangle_normal(foot.triangle)};
+    };
+    const std::vector<bool> nothing_locked(start.points.size(), false);
+    r.untangled =
+        untangle(start, nothing_locked, mean_edge_lengths(start), attraction, options.untangle);
+    const UntangleStats& us = r.untangled.stats;
+    if (clock)
+        clock->done("untangling", cat(us.n_inverted_before, " -> ", us.n_inverted_after,
+                                      " inverted, min SJ ", us.min_sj_after, ", ",
+                                      us.n_released_points, " surface points released (up to ",
+                                      us.max_surface_distance_rel, " h off)"));
+
+    r.optimized = raise_worst(r.untangled.mesh, nothing_locked, attraction, options.raise_worst);
+    const RaiseWorstStats& rs = r.optimized.stats;
+    if (clock)
+        clock->done("optimisation", cat("min SJ ", rs.min_sj_before, " -> ", rs.min_sj_after,
+                                        ", mean SJ ", rs.mean_sj_before, " -> ", rs.mean_sj_after,
+                                        ", ", rs.n_rounds_kept, " rounds kept"));
+}
+
+int n_inverted(const HexMesh& mesh)
+{
+    const std::vector<double> sj = scaled_jacobians(mesh);
+    return static_cast<int>(std::count_if(sj.begin(), sj.end(), [](double q) { return q <= 0; }));
 }
 
 }  // namespace
@@ -68,18 +133,18 @@ PipelineResult run_pipeline(const TriMesh& surface,
 
     r.prepared = prepare_skeleton(r.input_skeleton, index, options.skeleton);
     const PrepareSkeletonStats& ps = r.prepared.stats;
-    clock.done("skeleton", cat(ps.n_nodes_before, " -> ", ps.n_nodes_after, " nodes, ",
-                               ps.n_nodes_moved_inside, " moved inside, ", ps.n_junctions_merged,
-                               " junctions merged, ", ps.n_twigs_removed, " twigs removed, ",
-                               ps.n_tips_blunted, " tips blunted"));
+    clock.done("skeleton",
+               cat(ps.n_nodes_before, " -> ", ps.n_nodes_after, " nodes, ", ps.n_nodes_moved_inside,
+                   " moved inside, ", ps.n_junctions_merged, " junctions merged, ",
+                   ps.n_twigs_removed, " twigs removed, ", ps.n_tips_blunted, " tips blunted"));
 
     r.coarse = build_tubular_structure(r.prepared.skeleton, options.structure);
     const TubularStructureStats& ts = r.coarse.stats;
     clock.done("tubular structure",
                cat(r.coarse.mesh.hexes.size(), " hexes (", ts.n_junctions, " junctions: ",
-                   ts.n_junctions - ts.n_fallback_junctions, " blocks, ", ts.n_refined_blocks, " refined, ",
-                   ts.n_fallback_junctions, " on the contact-surface fallback, ", ts.n_uncontained_junctions,
-                   " uncontained)"));
+                   ts.n_junctions - ts.n_fallback_junctions, " blocks, ", ts.n_refined_blocks,
+                   " refined, ", ts.n_fallback_junctions, " on the contact-surface fallback, ",
+                   ts.n_uncontained_junctions, " uncontained)"));
 
     // A contact-surface junction comes already refined once (level 1), and then stays uniform.
     if (options.resolution_scaling && r.coarse.level == 0) {
@@ -91,54 +156,37 @@ PipelineResult run_pipeline(const TriMesh& surface,
         r.gridded = refine_structure(r.coarse, std::max(0, options.level - r.coarse.level));
     }
     const GradingStats& gs = r.grading;
-    clock.done("gridding", cat("level ", r.gridded.level, ": ", r.gridded.mesh.hexes.size(), " hexes, cones ",
-                               gs.n_cones_1x1_to_2x2, " 1x1->2x2, ", gs.n_cones_2x2_to_4x4, " 2x2->4x4, ",
-                               gs.n_cones_finer, " finer, ", gs.n_cones_dropped, " dropped"));
+    clock.done("gridding",
+               cat("level ", r.gridded.level, ": ", r.gridded.mesh.hexes.size(), " hexes, cones ",
+                   gs.n_cones_1x1_to_2x2, " 1x1->2x2, ", gs.n_cones_2x2_to_4x4, " 2x2->4x4, ",
+                   gs.n_cones_finer, " finer, ", gs.n_cones_dropped, " dropped"));
 
-    r.projected = project_to_surface(r.gridded.mesh, r.gridded.point_origin, surface, index,
-                                     options.projection);
-    const ProjectionStats& pj = r.projected.stats;
-    clock.done("projection", cat(pj.n_boundary_points, " boundary points, ",
-                                 pj.n_closest_fallbacks, " by closest point, ", pj.n_folded_quads,
-                                 " folded quads -> ", pj.n_folded_quads_left));
-
-    r.smoothed = smooth_interior(r.projected.mesh, r.projected.is_boundary);
-    clock.done("interior smoothing", cat(r.smoothed.points.size(), " points"));
-
-    std::vector<bool> on_surface = r.projected.is_boundary;
-    if (options.use_pillow) {
-        r.pillowed = pillow(r.smoothed, options.pillow);
-        on_surface.assign(r.pillowed.mesh.points.size(), false);
-        for (int copy : r.pillowed.point_copy) {
-            if (copy != no_index) on_surface[copy] = true;
-        }
-        clock.done("pillowing", cat(r.pillowed.layer_owner.size(), " hexes added"));
-    } else {
-        r.pillowed = {r.smoothed, {}, std::vector<int>(r.smoothed.points.size(), no_index)};
+    mesh_from_projection(r.gridded, surface, index, options, options.projection, r, &clock);
+    // Over a small feature a few boundary quads can stay folded, and whether the untangling
+    // then frees every hex turns on the last bits of the projection (ARMADILLO left one
+    // inverted hex after a change of tie-breaking between equally close triangles, and none
+    // with any longer unfolding).
+    ProjectionOptions projection = options.projection;
+    while (r.n_retries < options.max_retries && n_inverted(r.optimized.mesh) > 0) {
+        ++r.n_retries;
+        projection.unfold_iterations *= 4;
+        PipelineResult again;
+        mesh_from_projection(r.gridded, surface, index, options, projection, again, nullptr);
+        const int before = n_inverted(r.optimized.mesh), after = n_inverted(again.optimized.mesh);
+        const bool better =
+            after < before || (after == before &&
+                               again.optimized.stats.min_sj_after > r.optimized.stats.min_sj_after);
+        clock.done("retry",
+                   cat(projection.unfold_iterations, " unfolding iterations: ", before, " -> ",
+                       after, " inverted, min SJ ", again.optimized.stats.min_sj_after,
+                       better ? ", kept" : ", not kept"));
+        if (!better) continue;
+        r.projected = std::move(again.projected);
+        r.smoothed = std::move(again.smoothed);
+        r.pillowed = std::move(again.pillowed);
+        r.untangled = std::move(again.untangled);
+        r.optimized = std::move(again.optimized);
     }
-
-    const HexMesh& start = r.pillowed.mesh;
-    SurfaceAttraction attraction;
-    attraction.on_surface = on_surface;
-    attraction.closest_on_surface = [&index](const Vec3& p) {
-        const auto foot = index.closest_point(p);
-        return UntangleSurfacePoint{foot.point, index.triangle_normal(foot.triangle)};
-    };
-    const std::vector<bool> nothing_locked(start.points.size(), false);
-    r.untangled =
-        untangle(start, nothing_locked, mean_edge_lengths(start), attraction, options.untangle);
-    const UntangleStats& us = r.untangled.stats;
-    clock.done("untangling", cat(us.n_inverted_before, " -> ", us.n_inverted_after,
-                                 " inverted, min SJ ", us.min_sj_after, ", ", us.n_released_points,
-                                 " surface points released (up to ",
-                                 us.max_surface_distance_rel, " h off)"));
-
-    r.optimized = raise_worst(r.untangled.mesh, nothing_locked, attraction, options.raise_worst);
-    const RaiseWorstStats& rs = r.optimized.stats;
-    clock.done("optimisation",
-               cat("min SJ ", rs.min_sj_before, " -> ", rs.min_sj_after, ", mean SJ ",
-                   rs.mean_sj_before, " -> ", rs.mean_sj_after, ", ", rs.n_rounds_kept,
-                   " rounds kept"));
 
     r.quality = evaluate_quality(r.optimized.mesh, surface, index, options.report_distance);
     clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));

@@ -38,6 +38,9 @@ struct PipelineOptions {
     PillowOptions pillow;
     UntangleOptions untangle;
     RaiseWorstOptions raise_worst;  ///< rounds = 0 leaves the untangled mesh as it is
+    /// A mesh left with inverted hexes is made again from the projection, at most this many
+    /// times, each with 4 times the unfolding iterations of the one before; the best is kept.
+    int max_retries = 2;
     /// The final report's distance to the surface. 20 000 random samples a side, besides every
     /// vertex of both: on the 17 shared models, against hexcheck's 200 000, the mean is within
     /// 2.1 % and the Hausdorff distance within 5.4 % (with 50 000: 2.2 % and 4.7 %), at half the
@@ -67,6 +70,7 @@ struct PipelineResult {
     PillowResult pillowed;
     UntangleResult untangled;
     RaiseWorstResult optimized;
+    int n_retries = 0;      ///< times the projection and what follows it were run again
     QualityReport quality;  ///< of optimized.mesh, the final mesh
     std::vector<StageReport> stages;
 

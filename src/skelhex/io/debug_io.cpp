@@ -92,6 +92,7 @@ std::string pipeline_stats_json(const PipelineResult& r)
                          {"mean_sj_before", o.mean_sj_before},
                          {"mean_sj_after", o.mean_sj_after},
                          {"rounds_kept", o.n_rounds_kept}};
+    j["retries"] = r.n_retries;
     return j.dump(2) + "\n";
 }
 

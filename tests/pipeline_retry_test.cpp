@@ -1,0 +1,87 @@
+// Copyright (c) 2026 the skelhex authors
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The pipeline's retry from the projection, on the example of the README.
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+#include <gtest/gtest.h>
+
+#include "skelhex/io/skeleton_io.h"
+#include "skelhex/io/tri_mesh_io.h"
+#include "skelhex/mesh/surface_repair.h"
+#include "skelhex/pipeline.h"
+#include "skelhex/quality/hex_quality.h"
+
+namespace skelhex {
+namespace {
+
+struct Example {
+    TriMesh surface;
+    Skeleton skeleton;
+};
+
+Example bent_tube()
+{
+    const std::filesystem::path dir = std::filesystem::path(SKELHEX_SOURCE_DIR) / "examples";
+    return {repair_surface(read_tri_mesh(dir / "bent_tube.obj").mesh).mesh,
+            read_skeleton(dir / "bent_tube.skel").skeleton};
+}
+
+int n_inverted(const HexMesh& mesh)
+{
+    const std::vector<double> sj = scaled_jacobians(mesh);
+    return static_cast<int>(std::count_if(sj.begin(), sj.end(), [](double q) { return q <= 0; }));
+}
+
+int n_stages_named(const PipelineResult& r, const std::string& name)
+{
+    return static_cast<int>(std::count_if(r.stages.begin(), r.stages.end(),
+                                          [&](const StageReport& s) { return s.name == name; }));
+}
+
+TEST(PipelineRetry, a_valid_mesh_is_not_made_again)
+{
+    const Example example = bent_tube();
+    const PipelineResult r = run_pipeline(example.surface, example.skeleton);
+    EXPECT_TRUE(r.quality.is_valid());
+    EXPECT_EQ(r.n_retries, 0);
+    EXPECT_EQ(n_stages_named(r, "retry"), 0);
+}
+
+// With the untangling and the optimisation turned off, the projection's inverted hexes stay:
+// every retry runs, is reported, and the mesh kept is the best of the attempts.
+TEST(PipelineRetry, a_mesh_left_inverted_is_made_again_and_the_best_is_kept)
+{
+    const Example example = bent_tube();
+    PipelineOptions options;
+    options.projection.match_step = 3;  // overshoots: folds the boundary
+    options.projection.relax_iterations = 0;
+    options.untangle.max_outer_iterations = 0;
+    options.untangle.smooth_iterations = 0;
+    options.untangle.polish_all_sweeps = 0;
+    options.untangle.polish_mean_sweeps = 0;
+    options.untangle.polish_iterations = 0;
+    options.untangle.release_rounds = 0;
+    options.untangle.final_projection = false;
+    options.raise_worst.rounds = 0;
+    const PipelineResult r = run_pipeline(example.surface, example.skeleton, options);
+
+    PipelineOptions no_retry = options;
+    no_retry.max_retries = 0;
+    const PipelineResult first = run_pipeline(example.surface, example.skeleton, no_retry);
+    const int n_first = n_inverted(first.mesh());
+    ASSERT_GT(n_first, 0) << "the test needs a first attempt that leaves inverted hexes";
+    EXPECT_EQ(first.n_retries, 0);
+
+    EXPECT_EQ(r.n_retries, options.max_retries);
+    EXPECT_EQ(n_stages_named(r, "retry"), options.max_retries);
+    EXPECT_LE(n_inverted(r.mesh()), n_first);
+    EXPECT_EQ(r.quality.n_inverted, n_inverted(r.mesh()));
+    std::cout << "inverted hexes: " << n_first << " in the first attempt, " << n_inverted(r.mesh())
+              << " kept after " << r.n_retries << " retries\n";
+}
+
+}  // namespace
+}  // namespace skelhex
