@@ -17,6 +17,8 @@
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Edge_length_cost.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Midpoint_placement.h>
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
@@ -761,7 +763,12 @@ ExtractedSkeleton extract_skeleton(const TriMesh& surface, const ExtractSkeleton
         if (mesh.number_of_faces() > n_faces) {
             namespace SMS = CGAL::Surface_mesh_simplification;
             SMS::Count_stop_predicate<SurfaceMesh> stop(n_faces * 3 / 2);
-            SMS::edge_collapse(mesh, stop);
+            // Shortest edge first, collapsed to its midpoint: 3.5 times faster than CGAL's
+            // default (Lindstrom-Turk) on torus.obj (0.15 against 0.54 s) and as good a
+            // start for the flow, which remeshes as it contracts (bench/README, session 15).
+            SMS::edge_collapse(mesh, stop,
+                               CGAL::parameters::get_cost(SMS::Edge_length_cost<SurfaceMesh>())
+                                   .get_placement(SMS::Midpoint_placement<SurfaceMesh>()));
             mesh.collect_garbage();
         }
         stats.n_triangles_used = static_cast<int>(mesh.number_of_faces());
