@@ -159,6 +159,22 @@ TEST(ExtractSkeleton, capsule_extraction_is_deterministic)
     EXPECT_EQ(first.skeleton.edges, second.skeleton.edges);
 }
 
+// The caller's index of the surface (the pipeline's) gives the same skeleton, bit for bit, even
+// when the surface has a point no triangle uses, which the extraction's own check drops.
+TEST(ExtractSkeleton, an_index_given_by_the_caller_gives_the_same_skeleton)
+{
+    TriMesh surface = capsule(1.0, 6.0);
+    surface.points.insert(surface.points.begin(), Vec3(9, 9, 9));
+    for (auto& t : surface.triangles)
+        for (int& c : t) ++c;
+    const ExtractedSkeleton own = extract_skeleton(surface);
+    const ExtractedSkeleton given = extract_skeleton(surface, SurfaceIndex(surface));
+    EXPECT_EQ(given.skeleton.points, own.skeleton.points);
+    EXPECT_EQ(given.skeleton.radii, own.skeleton.radii);
+    EXPECT_EQ(given.skeleton.edges, own.skeleton.edges);
+    EXPECT_GT(own.skeleton.points.size(), 2u);
+}
+
 TEST(ExtractSkeleton, large_capsule_is_decimated_before_the_flow)
 {
     const TriMesh surface = capsule(1.0, 6.0, 96, 24, 48);  // 18240 triangles

@@ -125,7 +125,7 @@ PipelineResult run_pipeline(const TriMesh& surface,
     if (skeleton) {
         r.input_skeleton = *skeleton;
     } else {
-        r.input_skeleton = extract_skeleton(surface, options.extraction).skeleton;
+        r.input_skeleton = extract_skeleton(surface, index, options.extraction).skeleton;
         r.skeleton_was_extracted = true;
         clock.done("skeleton extraction", cat(r.input_skeleton.points.size(), " nodes, ",
                                               skeleton_cycles(r.input_skeleton), " cycles"));

@@ -743,17 +743,15 @@ Skeleton densify(const Skeleton& s, const SurfaceIndex& index, double max_spacin
     return out;
 }
 
-}  // namespace
-
-ExtractedSkeleton extract_skeleton(const TriMesh& surface, const ExtractSkeletonOptions& options)
+/// extract_skeleton on a checked surface, `index` being of its triangles in their order.
+ExtractedSkeleton extract_checked(const CheckedSurface& checked,
+                                  const SurfaceIndex& index,
+                                  const ExtractSkeletonOptions& options,
+                                  const Timer& timer)
 {
-    const Timer timer;
     ExtractedSkeleton result;
     ExtractSkeletonStats& stats = result.stats;
-
-    const CheckedSurface checked = check_closed_manifold(surface);
     stats.genus = checked.genus;
-    const SurfaceIndex index(checked.mesh);
 
     Skeleton s;
     try {
@@ -814,6 +812,25 @@ ExtractedSkeleton extract_skeleton(const TriMesh& surface, const ExtractSkeleton
     result.skeleton = std::move(s);
     stats.seconds = timer.seconds();
     return result;
+}
+
+}  // namespace
+
+ExtractedSkeleton extract_skeleton(const TriMesh& surface, const ExtractSkeletonOptions& options)
+{
+    const Timer timer;
+    const CheckedSurface checked = check_closed_manifold(surface);
+    return extract_checked(checked, SurfaceIndex(checked.mesh), options, timer);
+}
+
+ExtractedSkeleton extract_skeleton(const TriMesh& surface,
+                                   const SurfaceIndex& index,
+                                   const ExtractSkeletonOptions& options)
+{
+    const Timer timer;
+    // Renumbering the points keeps the triangles and their order, so `index` answers for
+    // the checked surface too.
+    return extract_checked(check_closed_manifold(surface), index, options, timer);
 }
 
 }  // namespace skelhex

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "skelhex/mesh/skeleton.h"
+#include "skelhex/mesh/surface_index.h"
 #include "skelhex/mesh/tri_mesh.h"
 
 namespace skelhex {
@@ -62,6 +63,11 @@ struct ExtractedSkeleton {
 /// Extracts a skeleton. Throws InputError when the surface is not closed and manifold, or when
 /// the flow fails. Deterministic.
 ExtractedSkeleton extract_skeleton(const TriMesh& surface,
+                                   const ExtractSkeletonOptions& options = {});
+
+/// The same with an index of `surface` that the caller has already built.
+ExtractedSkeleton extract_skeleton(const TriMesh& surface,
+                                   const SurfaceIndex& index,
                                    const ExtractSkeletonOptions& options = {});
 
 }  // namespace skelhex
