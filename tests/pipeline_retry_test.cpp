@@ -50,14 +50,16 @@ TEST(PipelineRetry, a_valid_mesh_is_not_made_again)
     EXPECT_EQ(n_stages_named(r, "retry"), 0);
 }
 
-// With the untangling and the optimisation turned off, the projection's inverted hexes stay:
-// every retry runs, is reported, and the mesh kept is the best of the attempts.
+// With the untangling and the optimisation turned off, the projection's inverted hexes stay.
+// With one unfolding iteration the first attempt leaves quads folded; a retry unfolds longer,
+// leaves fewer hexes inverted and is kept; the retries stop once no quad is left folded.
 TEST(PipelineRetry, a_mesh_left_inverted_is_made_again_and_the_best_is_kept)
 {
     const Example example = bent_tube();
     PipelineOptions options;
     options.projection.match_step = 3;  // overshoots: folds the boundary
     options.projection.relax_iterations = 0;
+    options.projection.unfold_iterations = 1;  // leaves quads folded: the retries unfold more
     options.untangle.max_outer_iterations = 0;
     options.untangle.smooth_iterations = 0;
     options.untangle.polish_all_sweeps = 0;
@@ -75,9 +77,15 @@ TEST(PipelineRetry, a_mesh_left_inverted_is_made_again_and_the_best_is_kept)
     ASSERT_GT(n_first, 0) << "the test needs a first attempt that leaves inverted hexes";
     EXPECT_EQ(first.n_retries, 0);
 
-    EXPECT_EQ(r.n_retries, options.max_retries);
-    EXPECT_EQ(n_stages_named(r, "retry"), options.max_retries);
-    EXPECT_LE(n_inverted(r.mesh()), n_first);
+    ASSERT_GT(first.projected.stats.n_folded_quads_left, 0);
+    EXPECT_GE(r.n_retries, 1);
+    EXPECT_EQ(n_stages_named(r, "retry"), r.n_retries);
+    EXPECT_TRUE(r.n_retries == options.max_retries || r.projected.stats.n_folded_quads_left == 0);
+    EXPECT_LT(n_inverted(r.mesh()), n_first);
+    const auto retry = std::find_if(r.stages.begin(), r.stages.end(),
+                                    [](const StageReport& s) { return s.name == "retry"; });
+    ASSERT_NE(retry, r.stages.end());
+    EXPECT_NE(retry->summary.find(", kept"), std::string::npos) << retry->summary;
     EXPECT_EQ(r.quality.n_inverted, n_inverted(r.mesh()));
     std::cout << "inverted hexes: " << n_first << " in the first attempt, " << n_inverted(r.mesh())
               << " kept after " << r.n_retries << " retries\n";

@@ -165,11 +165,12 @@ PipelineResult run_pipeline(const TriMesh& surface,
     // Over a small feature a few boundary quads can stay folded, and whether the untangling
     // then frees every hex turns on the last bits of the projection (ARMADILLO left one
     // inverted hex after a change of tie-breaking between equally close triangles, and none
-    // with any longer unfolding).
+    // with any longer unfolding). Where no quad is left folded, more unfolding changes nothing.
     ProjectionOptions projection = options.projection;
-    while (r.n_retries < options.max_retries && n_inverted(r.optimized.mesh) > 0) {
+    while (r.n_retries < options.max_retries && r.projected.stats.n_folded_quads_left > 0 &&
+           n_inverted(r.optimized.mesh) > 0) {
         ++r.n_retries;
-        projection.unfold_iterations *= 4;
+        projection.unfold_iterations = 4 * std::max(projection.unfold_iterations, 1);
         PipelineResult again;
         mesh_from_projection(r.gridded, surface, index, options, projection, again, nullptr);
         const int before = n_inverted(r.optimized.mesh), after = n_inverted(again.optimized.mesh);

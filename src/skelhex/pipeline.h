@@ -38,8 +38,9 @@ struct PipelineOptions {
     PillowOptions pillow;
     UntangleOptions untangle;
     RaiseWorstOptions raise_worst;  ///< rounds = 0 leaves the untangled mesh as it is
-    /// A mesh left with inverted hexes is made again from the projection, at most this many
-    /// times, each with 4 times the unfolding iterations of the one before; the best is kept.
+    /// A mesh left with inverted hexes, whose projection left boundary quads folded, is made
+    /// again from the projection, at most this many times, each with 4 times the unfolding
+    /// iterations of the one before; the best is kept.
     int max_retries = 2;
     /// The final report's distance to the surface. 20 000 random samples a side, besides every
     /// vertex of both: on the 17 shared models, against hexcheck's 200 000, the mean is within
