@@ -14,7 +14,18 @@
 #include <utility>
 #include <vector>
 
+#include "skelhex/io/skeleton_io.h"
+#include "skelhex/io/tri_mesh_io.h"
+#include "skelhex/mesh/surface_repair.h"
+
 namespace skelhex::test {
+
+Example bent_tube()
+{
+    const std::filesystem::path dir = std::filesystem::path(SKELHEX_SOURCE_DIR) / "examples";
+    return {repair_surface(read_tri_mesh(dir / "bent_tube.obj").mesh).mesh,
+            read_skeleton(dir / "bent_tube.skel").skeleton};
+}
 
 HexMesh hex_grid(int nx, int ny, int nz)
 {

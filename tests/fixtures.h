@@ -14,6 +14,13 @@
 
 namespace skelhex::test {
 
+/// The example the repository ships (examples/bent_tube.*): its repaired surface and skeleton.
+struct Example {
+    TriMesh surface;
+    Skeleton skeleton;
+};
+Example bent_tube();
+
 /// nx * ny * nz unit cubes.
 HexMesh hex_grid(int nx, int ny, int nz);
 

@@ -3,31 +3,16 @@
 //
 // The pipeline's retry from the projection, on the example of the README.
 #include <algorithm>
-#include <filesystem>
 #include <iostream>
 
 #include <gtest/gtest.h>
 
-#include "skelhex/io/skeleton_io.h"
-#include "skelhex/io/tri_mesh_io.h"
-#include "skelhex/mesh/surface_repair.h"
+#include "fixtures.h"
 #include "skelhex/pipeline.h"
 #include "skelhex/quality/hex_quality.h"
 
 namespace skelhex {
 namespace {
-
-struct Example {
-    TriMesh surface;
-    Skeleton skeleton;
-};
-
-Example bent_tube()
-{
-    const std::filesystem::path dir = std::filesystem::path(SKELHEX_SOURCE_DIR) / "examples";
-    return {repair_surface(read_tri_mesh(dir / "bent_tube.obj").mesh).mesh,
-            read_skeleton(dir / "bent_tube.skel").skeleton};
-}
 
 int n_inverted(const HexMesh& mesh)
 {
@@ -43,7 +28,7 @@ int n_stages_named(const PipelineResult& r, const std::string& name)
 
 TEST(PipelineRetry, a_valid_mesh_is_not_made_again)
 {
-    const Example example = bent_tube();
+    const test::Example example = test::bent_tube();
     const PipelineResult r = run_pipeline(example.surface, example.skeleton);
     EXPECT_TRUE(r.quality.is_valid());
     EXPECT_EQ(r.n_retries, 0);
@@ -55,7 +40,7 @@ TEST(PipelineRetry, a_valid_mesh_is_not_made_again)
 // leaves fewer hexes inverted and is kept; the retries stop once no quad is left folded.
 TEST(PipelineRetry, a_mesh_left_inverted_is_made_again_and_the_best_is_kept)
 {
-    const Example example = bent_tube();
+    const test::Example example = test::bent_tube();
     PipelineOptions options;
     options.projection.match_step = 3;  // overshoots: folds the boundary
     options.projection.relax_iterations = 0;

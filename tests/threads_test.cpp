@@ -6,17 +6,14 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
-#include <filesystem>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "fixtures.h"
 #include "skelhex/core/parallel.h"
-#include "skelhex/io/skeleton_io.h"
-#include "skelhex/io/tri_mesh_io.h"
 #include "skelhex/mesh/surface_index.h"
-#include "skelhex/mesh/surface_repair.h"
 #include "skelhex/pipeline.h"
 #include "skelhex/quality/quality_report.h"
 #include "skelhex/stages/extract_skeleton.h"
@@ -27,18 +24,6 @@ namespace skelhex {
 namespace {
 
 const std::vector<int> thread_counts = {1, 2, 3};
-
-struct Example {
-    TriMesh surface;
-    Skeleton skeleton;
-};
-
-Example bent_tube()
-{
-    const std::filesystem::path dir = std::filesystem::path(SKELHEX_SOURCE_DIR) / "examples";
-    return {repair_surface(read_tri_mesh(dir / "bent_tube.obj").mesh).mesh,
-            read_skeleton(dir / "bent_tube.skel").skeleton};
-}
 
 // Bit-identical, not merely equal: 0.0 and -0.0 differ, a NaN equals itself.
 bool same_bits(double a, double b)
@@ -101,7 +86,7 @@ TEST_F(Threads, parallel_for_visits_every_index_once)
 
 TEST_F(Threads, whole_pipeline_projection_and_quality_do_not_depend_on_the_thread_count)
 {
-    const Example example = bent_tube();
+    const test::Example example = test::bent_tube();
     set_thread_count(1);
     const PipelineResult reference = run_pipeline(example.surface, example.skeleton);
     ASSERT_GT(reference.projected.stats.n_boundary_points, 0);
@@ -131,7 +116,7 @@ TEST_F(Threads, whole_pipeline_projection_and_quality_do_not_depend_on_the_threa
 
 TEST_F(Threads, skeleton_extraction_and_moving_nodes_inside_do_not_depend_on_the_thread_count)
 {
-    const Example example = bent_tube();
+    const test::Example example = test::bent_tube();
     const SurfaceIndex index(example.surface);
     // Every other node pushed off the axis by 1.2 radii, out of the tube: each is moved back in.
     Skeleton off_axis = example.skeleton;

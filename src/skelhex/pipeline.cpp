@@ -167,13 +167,14 @@ PipelineResult run_pipeline(const TriMesh& surface,
     // inverted hex after a change of tie-breaking between equally close triangles, and none
     // with any longer unfolding). Where no quad is left folded, more unfolding changes nothing.
     ProjectionOptions projection = options.projection;
+    int before = n_inverted(r.optimized.mesh);
     while (r.n_retries < options.max_retries && r.projected.stats.n_folded_quads_left > 0 &&
-           n_inverted(r.optimized.mesh) > 0) {
+           before > 0) {
         ++r.n_retries;
         projection.unfold_iterations = 4 * std::max(projection.unfold_iterations, 1);
         PipelineResult again;
         mesh_from_projection(r.gridded, surface, index, options, projection, again, nullptr);
-        const int before = n_inverted(r.optimized.mesh), after = n_inverted(again.optimized.mesh);
+        const int after = n_inverted(again.optimized.mesh);
         const bool better =
             after < before || (after == before &&
                                again.optimized.stats.min_sj_after > r.optimized.stats.min_sj_after);
@@ -182,6 +183,7 @@ PipelineResult run_pipeline(const TriMesh& surface,
                        after, " inverted, min SJ ", again.optimized.stats.min_sj_after,
                        better ? ", kept" : ", not kept"));
         if (!better) continue;
+        before = after;
         r.projected = std::move(again.projected);
         r.smoothed = std::move(again.smoothed);
         r.pillowed = std::move(again.pillowed);
