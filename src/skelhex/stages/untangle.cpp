@@ -736,12 +736,13 @@ private:
             }
             // Every trial's floor: no hex around v may fall below it.
             const double lowest = raise_mean_ ? std::min(old_min, floor_) : old_min;
+            double gain = 0;  // of the last trial that passed the floor: local minimum or sum
             auto passes = [&](double required_gain) {
                 // Untangling comes first: a point of an inverted hex may move anywhere.
                 if (old_min > 0 && !keeps_edges(pos, v, start)) return false;
-                if (!raise_mean_ &&
-                    !(point_quality(pos, v, nullptr, nullptr, scratch) > q0 + min_gain)) {
-                    return false;
+                if (!raise_mean_) {
+                    gain = point_quality(pos, v, nullptr, nullptr, scratch) - q0;
+                    if (!(gain > required_gain)) return false;
                 }
                 double new_sum = 0;
                 for (int k = first_[v]; k < first_[v + 1]; ++k) {
@@ -753,23 +754,27 @@ private:
                     new_sum += s;
                     scratch.new_sj[k - first_[v]] = s;
                 }
-                return !raise_mean_ || new_sum > old_sum + required_gain;
+                if (!raise_mean_) return true;
+                gain = new_sum - old_sum;
+                return gain > required_gain;
             };
             const bool on_plane = is_sliding_[v] && normal.squaredNorm() > 0;
             double t = 0.25 * length;
-            // Most points that fail to raise the sum fail at every step: one trial at the
-            // smallest step, which must raise it at all, turns them away at the cost of one
-            // trial instead of n_halvings.
-            if (raise_mean_) {
-                const Vec3 x = start + std::ldexp(t, 1 - n_halvings) * direction;
-                point_at(pos, v) = is_sliding_[v] && !on_plane ? project_(x).point : x;
-                if (!passes(0)) {
-                    point_at(pos, v) = start;
-                    break;
-                }
+            // One trial at the smallest step first, which must gain at all: most points that
+            // cannot gain fail there already, at the cost of one trial instead of n_halvings.
+            // Its gain bounds the others': where the quality is concave along the direction,
+            // the gain grows at most linearly with the step, so no step shorter than `shortest`
+            // gains min_gain, and none is tried.
+            const double t_small = std::ldexp(t, 1 - n_halvings);
+            const Vec3 x_small = start + t_small * direction;
+            point_at(pos, v) = is_sliding_[v] && !on_plane ? project_(x_small).point : x_small;
+            if (!passes(0)) {
+                point_at(pos, v) = start;
+                break;
             }
+            const double shortest = min_gain / gain * t_small;
             bool accepted = false;
-            for (int i = 0; i < n_halvings && !accepted; ++i, t *= 0.5) {
+            for (int i = 0; i < n_halvings && !accepted && t >= shortest; ++i, t *= 0.5) {
                 const Vec3 x = start + t * direction;
                 point_at(pos, v) = is_sliding_[v] && !on_plane ? project_(x).point : x;
                 if (!passes(min_gain)) continue;
