@@ -327,6 +327,37 @@ TEST(SurfaceRepair, leaves_the_clean_shared_surfaces_unchanged)
     }
 }
 
+TEST(SurfaceRepair, merges_a_point_given_twice_and_drops_the_triangles_it_flattens)
+{
+    // Corner 0 of the cube also appears as point 8, in one of its triangles, and two triangles
+    // flattened between 0 and 8 close the fan: every edge has two triangles, consistently.
+    const TriMesh cube = unit_cube();
+    TriMesh m = cube;
+    m.points.push_back(cube.points[0]);
+    ASSERT_EQ(m.triangles[4], (std::array<int, 3>{0, 1, 4}));
+    m.triangles[4] = {8, 1, 4};
+    m.triangles.push_back({1, 8, 0});
+    m.triangles.push_back({0, 8, 4});
+    const SurfaceDefects d = inspect_surface(m);
+    EXPECT_EQ(d.n_degenerate_triangles, 2);
+    EXPECT_EQ(d.n_boundary_edges + d.n_nonmanifold_edges + d.n_misoriented_edges, 0);
+
+    const RepairedSurface r = repair_surface(m);
+    EXPECT_EQ(r.mesh.points, cube.points);
+    EXPECT_EQ(r.mesh.triangles, cube.triangles);
+    EXPECT_TRUE(contains(all_repairs(r), "1 duplicate point merged")) << all_repairs(r);
+    EXPECT_TRUE(contains(all_repairs(r), "2 degenerate triangles removed")) << all_repairs(r);
+    EXPECT_EQ(r.defects.n_degenerate_triangles, 2);
+
+    // The same inward: merged, then turned outward.
+    for (auto& t : m.triangles) std::swap(t[1], t[2]);
+    const RepairedSurface inward = repair_surface(m);
+    EXPECT_TRUE(is_clean(inspect_surface(inward.mesh)));
+    EXPECT_EQ(inward.mesh.triangles.size(), cube.triangles.size());
+    EXPECT_TRUE(contains(all_repairs(inward), "surface was oriented inward; reversed"))
+        << all_repairs(inward);
+}
+
 TEST(SurfaceRepair, removes_the_zero_area_triangles_of_star6)
 {
     // star6.obj has three points at one place and four triangles squeezed between them.

@@ -3,6 +3,7 @@
 #include "skelhex/mesh/surface_repair.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -410,6 +411,64 @@ void check_encloses_volume(const Analysis& a)
     }
 }
 
+/// Points at the same place merged into the first of them, the triangles that leaves with a
+/// repeated corner dropped and the points no triangle uses removed, all in input order; the
+/// repairs are reported as the polygon-soup path reports them.
+RepairedSurface merge_coincident_points(const TriMesh& mesh)
+{
+    RepairedSurface result;
+    const int n_points = static_cast<int>(mesh.points.size());
+    std::vector<int> order(n_points);
+    std::iota(order.begin(), order.end(), 0);
+    auto less = [&mesh](int a, int b) {
+        const Vec3& p = mesh.points[a];
+        const Vec3& q = mesh.points[b];
+        if (p.x() != q.x()) return p.x() < q.x();
+        if (p.y() != q.y()) return p.y() < q.y();
+        if (p.z() != q.z()) return p.z() < q.z();
+        return a < b;
+    };
+    std::sort(order.begin(), order.end(), less);
+    std::vector<int> same(n_points);
+    std::iota(same.begin(), same.end(), 0);
+    std::size_t n_merged = 0;
+    for (int i = 1; i < n_points; ++i) {
+        if (mesh.points[order[i]] != mesh.points[order[i - 1]]) continue;
+        same[order[i]] = same[order[i - 1]];
+        ++n_merged;
+    }
+    std::vector<int> new_index(n_points, -1);
+    std::size_t n_dropped = 0;
+    for (const auto& t : mesh.triangles) {
+        const std::array<int, 3> c{same[t[0]], same[t[1]], same[t[2]]};
+        if (c[0] == c[1] || c[1] == c[2] || c[2] == c[0]) {
+            ++n_dropped;
+            continue;
+        }
+        for (int v : c) new_index[v] = 0;
+        result.mesh.triangles.push_back(c);
+    }
+    std::size_t n_unreferenced = 0;
+    for (int v = 0; v < n_points; ++v) {
+        if (new_index[v] < 0) {
+            n_unreferenced += same[v] == v;
+            continue;
+        }
+        new_index[v] = static_cast<int>(result.mesh.points.size());
+        result.mesh.points.push_back(mesh.points[v]);
+    }
+    for (auto& t : result.mesh.triangles) {
+        for (int& c : t) c = new_index[c];
+    }
+    auto report = [&result](std::size_t n, const char* one, const char* many, const char* what) {
+        if (n > 0) result.repairs.push_back(counted(n, one, many) + " " + what);
+    };
+    report(n_merged, "duplicate point", "duplicate points", "merged");
+    report(n_unreferenced, "unreferenced point", "unreferenced points", "removed");
+    report(n_dropped, "degenerate triangle", "degenerate triangles", "removed");
+    return result;
+}
+
 }  // namespace
 
 SurfaceDefects inspect_surface(const TriMesh& mesh)
@@ -437,6 +496,27 @@ RepairedSurface repair_surface(const TriMesh& mesh, const SurfaceRepairOptions& 
         result.repairs.push_back("surface was oriented inward; reversed");
         check_encloses_volume(analysis);
         return result;
+    }
+    // A few points at the same place, and the triangles squeezed flat between them, are the
+    // commonest defect: merged and dropped directly when that leaves a clean surface. The
+    // polygon-soup path below gives the same surface (star6.obj), 4 to 6 times slower.
+    const bool only_flat_or_unused = d.n_boundary_edges == 0 && d.n_nonmanifold_edges == 0 &&
+                                     d.n_nonmanifold_vertices == 0 && d.n_components == 1 &&
+                                     d.n_misoriented_edges == 0;
+    if (only_flat_or_unused) {
+        RepairedSurface merged = merge_coincident_points(mesh);
+        const Analysis after = analyse(merged.mesh);
+        SurfaceDefects turned = after.defects;
+        turned.is_inward = false;
+        if (is_clean(turned)) {
+            if (after.defects.is_inward) {
+                for (auto& t : merged.mesh.triangles) std::swap(t[1], t[2]);
+                merged.repairs.push_back("surface was oriented inward; reversed");
+            }
+            check_encloses_volume(after);
+            merged.defects = d;
+            return merged;
+        }
     }
     if (d.n_nonmanifold_edges > options.max_nonmanifold_edges) {
         throw InputError("surface has " + std::to_string(d.n_nonmanifold_edges) +
