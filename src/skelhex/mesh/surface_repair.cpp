@@ -411,6 +411,24 @@ void check_encloses_volume(const Analysis& a)
     }
 }
 
+/// Whether nothing is wrong with a surface but, perhaps, its orientation.
+bool is_clean_but_for_orientation(SurfaceDefects d)
+{
+    d.is_inward = false;
+    return is_clean(d);
+}
+
+/// Turns r's surface outward when `a`, its analysis, finds it inward, and checks that it
+/// encloses a volume.
+void orient_outward(RepairedSurface& r, const Analysis& a)
+{
+    if (a.defects.is_inward) {
+        for (auto& t : r.mesh.triangles) std::swap(t[1], t[2]);
+        r.repairs.push_back("surface was oriented inward; reversed");
+    }
+    check_encloses_volume(a);
+}
+
 /// Points at the same place merged into the first of them, the triangles that leaves with a
 /// repeated corner dropped and the points no triangle uses removed, all in input order; the
 /// repairs are reported as the polygon-soup path reports them.
@@ -483,18 +501,9 @@ RepairedSurface repair_surface(const TriMesh& mesh, const SurfaceRepairOptions& 
     const Analysis analysis = analyse(mesh);
     result.defects = analysis.defects;
     const SurfaceDefects& d = result.defects;
-    if (is_clean(d)) {
+    if (is_clean_but_for_orientation(d)) {
         result.mesh = mesh;
-        check_encloses_volume(analysis);
-        return result;
-    }
-    SurfaceDefects outward = d;
-    outward.is_inward = false;
-    if (is_clean(outward)) {
-        result.mesh = mesh;
-        for (auto& t : result.mesh.triangles) std::swap(t[1], t[2]);
-        result.repairs.push_back("surface was oriented inward; reversed");
-        check_encloses_volume(analysis);
+        orient_outward(result, analysis);
         return result;
     }
     // A few points at the same place, and the triangles squeezed flat between them, are the
@@ -506,14 +515,8 @@ RepairedSurface repair_surface(const TriMesh& mesh, const SurfaceRepairOptions& 
     if (only_flat_or_unused) {
         RepairedSurface merged = merge_coincident_points(mesh);
         const Analysis after = analyse(merged.mesh);
-        SurfaceDefects turned = after.defects;
-        turned.is_inward = false;
-        if (is_clean(turned)) {
-            if (after.defects.is_inward) {
-                for (auto& t : merged.mesh.triangles) std::swap(t[1], t[2]);
-                merged.repairs.push_back("surface was oriented inward; reversed");
-            }
-            check_encloses_volume(after);
+        if (is_clean_but_for_orientation(after.defects)) {
+            orient_outward(merged, after);
             merged.defects = d;
             return merged;
         }
