@@ -20,6 +20,7 @@ add_library(skelhex
   skelhex/mesh/triangle_bvh.cpp
   skelhex/quality/hex_quality.cpp
   skelhex/quality/quality_report.cpp
+  skelhex/stages/boundary_coverage.cpp
   skelhex/stages/build_junction_block.cpp
   skelhex/stages/build_tubular_structure.cpp
   skelhex/stages/clean_skeleton.cpp

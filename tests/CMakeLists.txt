@@ -1,6 +1,7 @@
 include(GoogleTest)
 
 add_executable(skelhex_tests
+  boundary_coverage_test.cpp
   cone_templates_test.cpp
   contact_surface_test.cpp
   detect_cones_test.cpp

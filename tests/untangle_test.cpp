@@ -3,6 +3,7 @@
 #include "skelhex/stages/untangle.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include "fixtures.h"
 #include "skelhex/core/error.h"
 #include "skelhex/mesh/hex_topology.h"
+#include "skelhex/mesh/triangle_bvh.h"
 #include "skelhex/quality/hex_quality.h"
 
 namespace skelhex {
@@ -480,6 +482,81 @@ TEST(Untangle, surface_points_stay_on_the_surface_where_they_can)
             EXPECT_NEAR((r.mesh.points[v] - ball.centre).norm(), ball.radius, 1e-12);
         }
     }
+}
+
+/// Points spread evenly over the ball's sphere (a Fibonacci lattice).
+std::vector<Vec3> sphere_samples(const Ball& ball, int n)
+{
+    std::vector<Vec3> samples;
+    const double golden = std::numbers::pi * (3 - std::sqrt(5.0));
+    for (int i = 0; i < n; ++i) {
+        const double z = 1 - (2 * i + 1.0) / n;
+        const double r = std::sqrt(1 - z * z);
+        samples.push_back(ball.centre + ball.radius * Vec3(r * std::cos(golden * i),
+                                                           r * std::sin(golden * i), z));
+    }
+    return samples;
+}
+
+/// The distance from each sample to the mesh's boundary (its quads as four triangles each).
+std::vector<double> boundary_distances(const HexMesh& mesh, const std::vector<Vec3>& samples)
+{
+    std::vector<BvhTriangle> triangles;
+    for (const BoundaryQuad& quad : build_topology(mesh).boundary) {
+        std::array<Vec3, 4> c;
+        for (int i = 0; i < 4; ++i) c[i] = mesh.points[quad.corners[i]];
+        const Vec3 centre = 0.25 * (c[0] + c[1] + c[2] + c[3]);
+        for (int i = 0; i < 4; ++i) triangles.push_back({{c[i], c[(i + 1) % 4], centre}});
+    }
+    const TriangleBvh bvh(std::move(triangles));
+    std::vector<double> distance;
+    for (const Vec3& s : samples) distance.push_back(std::sqrt(bvh.closest(s).squared_distance));
+    return distance;
+}
+
+TEST(Untangle, the_polish_does_not_uncover_the_surface)
+{
+    // A valid pillowed ball whose boundary slides on the sphere: the sum-raising sweeps even
+    // its quads out and leave some of the sphere farther from the boundary than it was. With no
+    // tolerance, no sample may end farther than it started.
+    const Ball tangled = pillowed(tangled_ball(6, 0.6, 3), 0.3);
+    SurfaceAttraction surface;
+    surface.on_surface = tangled.is_boundary;
+    surface.closest_on_surface = [&](const Vec3& x) {
+        const Vec3 n = (x - tangled.centre).normalized();
+        return UntangleSurfacePoint{tangled.centre + tangled.radius * n, n};
+    };
+    const std::vector<bool> locked(tangled.mesh.points.size(), false);
+    UntangleOptions no_limit;
+    no_limit.polish_coverage = -1;
+    const HexMesh valid =
+        untangle(tangled.mesh, locked, ball_sizes(tangled), surface, no_limit).mesh;
+    ASSERT_EQ(n_inverted(valid), 0);
+
+    surface.coverage_samples = sphere_samples(tangled, 4000);
+    UntangleOptions options;
+    options.smooth_iterations = 0;  // the polish starts from the input
+    options.polish_coverage = 0;
+    no_limit.smooth_iterations = 0;
+    const UntangleResult guarded = untangle(valid, locked, ball_sizes(tangled), surface, options);
+    const UntangleResult free = untangle(valid, locked, ball_sizes(tangled), surface, no_limit);
+    report("valid pillowed ball, coverage kept", guarded.stats);
+    report("valid pillowed ball, no coverage limit", free.stats);
+    EXPECT_EQ(n_inverted(guarded.mesh), 0);
+    EXPECT_GT(guarded.stats.n_polish_moves, 0);
+
+    const std::vector<double> before = boundary_distances(valid, surface.coverage_samples);
+    const std::vector<double> kept = boundary_distances(guarded.mesh, surface.coverage_samples);
+    const std::vector<double> lost = boundary_distances(free.mesh, surface.coverage_samples);
+    int n_uncovered_kept = 0, n_uncovered_lost = 0;
+    for (size_t s = 0; s < before.size(); ++s) {
+        n_uncovered_kept += kept[s] > before[s] + 1e-12;
+        n_uncovered_lost += lost[s] > before[s] + 1e-12;
+    }
+    EXPECT_EQ(n_uncovered_kept, 0);
+    EXPECT_GT(n_uncovered_lost, 0);
+    EXPECT_LE(*std::max_element(kept.begin(), kept.end()),
+              *std::max_element(before.begin(), before.end()) + 1e-12);
 }
 
 TEST(Untangle, bad_input_is_an_input_error)

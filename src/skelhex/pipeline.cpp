@@ -86,6 +86,10 @@ void mesh_from_projection(const TubularStructure& gridded,
         const auto foot = index.closest_point(p);
         return UntangleSurfacePoint{foot.point, index.triangle_normal(foot.triangle)};
     };
+    attraction.coverage_samples = surface.points;
+    for (const auto& t : surface.triangles)
+        attraction.coverage_samples.push_back(
+            (surface.points[t[0]] + surface.points[t[1]] + surface.points[t[2]]) / 3);
     const std::vector<bool> nothing_locked(start.points.size(), false);
     r.untangled =
         untangle(start, nothing_locked, mean_edge_lengths(start), attraction, options.untangle);

@@ -24,6 +24,7 @@
 #include "skelhex/core/timer.h"
 #include "skelhex/mesh/hex_topology.h"
 #include "skelhex/quality/hex_quality.h"
+#include "skelhex/stages/boundary_coverage.h"
 #include <LBFGS.h>
 
 namespace skelhex {
@@ -480,7 +481,8 @@ bool not_worse(const UntangleStats& a, const UntangleStats& b)
 
 /// The local max-min scaled Jacobian update of DESIGN §8.2 (polish). Points flagged in
 /// is_sliding move on a surface: every trial position goes through `project`, which must be
-/// safe to call from several threads at once.
+/// safe to call from several threads at once, and no move of one whose hexes are valid may
+/// leave the surface less covered than `coverage` allows.
 class Polisher {
 public:
     Polisher(const std::vector<std::array<int, 8>>& hexes,
@@ -488,12 +490,14 @@ public:
              const std::vector<bool>& is_movable,
              const std::vector<bool>& is_sliding,
              std::function<UntangleSurfacePoint(const Vec3&)> project,
-             std::vector<double> min_edge)
+             std::vector<double> min_edge,
+             BoundaryCoverage coverage)
         : hexes_(hexes),
           is_movable_(is_movable),
           is_sliding_(is_sliding),
           project_(std::move(project)),
-          min_edge_(std::move(min_edge))
+          min_edge_(std::move(min_edge)),
+          coverage_(std::move(coverage))
     {
         PointCorners corners = point_corners(hexes, n_points);
         first_ = std::move(corners.first);
@@ -737,6 +741,9 @@ private:
             // Every trial's floor: no hex around v may fall below it.
             const double lowest = raise_mean_ ? std::min(old_min, floor_) : old_min;
             double gain = 0;  // of the last trial that passed the floor: local minimum or sum
+            auto covers = [&] {
+                return !is_sliding_[v] || !(old_min > 0) || coverage_.holds_at(pos, v);
+            };
             auto passes = [&](double required_gain) {
                 // Untangling comes first: a point of an inverted hex may move anywhere.
                 if (old_min > 0 && !keeps_edges(pos, v, start)) return false;
@@ -754,9 +761,9 @@ private:
                     new_sum += s;
                     scratch.new_sj[k - first_[v]] = s;
                 }
-                if (!raise_mean_) return true;
+                if (!raise_mean_) return covers();
                 gain = new_sum - old_sum;
-                return gain > required_gain;
+                return gain > required_gain && covers();
             };
             const bool on_plane = is_sliding_[v] && normal.squaredNorm() > 0;
             double t = 0.25 * length;
@@ -826,6 +833,7 @@ private:
     const std::vector<bool>& is_sliding_;
     std::function<UntangleSurfacePoint(const Vec3&)> project_;
     std::vector<double> min_edge_;  ///< per point, in scaled coordinates; empty: no limit
+    BoundaryCoverage coverage_;     ///< of the surface, by the sliding points' quads
     std::vector<int> first_;
     std::vector<Incidence> incident_;
     bool raise_mean_ = false;
@@ -867,6 +875,7 @@ public:
 
 private:
     void refresh_surface();
+    BoundaryCoverage boundary_coverage();
     void minimise(Objective& objective, Eigen::VectorXd& x);
 
     const HexMesh& mesh_;
@@ -908,6 +917,25 @@ void Untangler::refresh_surface()
         problem_.surface_normal[k] =
             length > 0 && std::isfinite(length) ? Vec3(n / length) : Vec3::Zero();
     }
+}
+
+/// The surface's coverage by the boundary now, which the polish keeps (polish_coverage).
+BoundaryCoverage Untangler::boundary_coverage()
+{
+    if (!surface_ || surface_->coverage_samples.empty() || options_.polish_coverage < 0) return {};
+    if (!have_boundary_) {
+        boundary_ = build_topology(mesh_).boundary;
+        have_boundary_ = true;
+    }
+    std::vector<Vec3> samples;
+    samples.reserve(surface_->coverage_samples.size());
+    Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+    for (const Vec3& p : surface_->coverage_samples) {
+        samples.push_back((p - origin_) / scale_);
+        lo = lo.cwiseMin(samples.back());
+        hi = hi.cwiseMax(samples.back());
+    }
+    return BoundaryCoverage(boundary_, pos_, samples, options_.polish_coverage * (hi - lo).norm());
 }
 
 void Untangler::minimise(Objective& objective, Eigen::VectorXd& x)
@@ -1101,12 +1129,12 @@ UntangleResult Untangler::run()
             for (size_t v = 0; v < n_points; ++v)
                 min_edge[v] = options_.polish_min_edge * target_size_[v] / scale_;
         }
+        if (not_worse(best, current) && !not_worse(current, best)) pos_ = std::move(best_pos);
         Polisher polisher(problem_.hexes, n_points, is_movable, is_sliding, [this](const Vec3& u) {
             UntangleSurfacePoint foot = surface_->closest_on_surface(origin_ + scale_ * u);
             foot.point = (foot.point - origin_) / scale_;
             return foot;
-        }, min_edge);
-        if (not_worse(best, current) && !not_worse(current, best)) pos_ = std::move(best_pos);
+        }, min_edge, boundary_coverage());
         std::vector<double> polished_sj = hex_sjs(problem_.hexes, pos_);
         stats_.n_polish_moves =
             polisher.run(pos_, polished_sj, options_.polish_all_sweeps, 1.0) +

@@ -31,6 +31,9 @@ struct UntangleSurfacePoint {
 struct SurfaceAttraction {
     std::function<UntangleSurfacePoint(const Vec3&)> closest_on_surface;  ///< must be deterministic
     std::vector<bool> on_surface;  ///< one per point; empty means "no point"
+    /// Points of S the boundary must keep covering (UntangleOptions::polish_coverage); empty:
+    /// none.
+    std::vector<Vec3> coverage_samples;
 };
 
 /// Parameters of untangle(). Lengths are relative to the per-point target size h.
@@ -63,6 +66,12 @@ struct UntangleOptions {
                                      ///< shortens an edge below this fraction of the target size
                                      ///< (mean of its two ends); the scaled Jacobian does not see
                                      ///< an edge collapse. 0: no such limit
+    double polish_coverage = 0.015;  ///< surface mode: no polish move of a surface point takes a
+                                     ///< coverage sample farther from the boundary quad closest
+                                     ///< to it when the polish starts than it was then, or than
+                                     ///< this fraction of the samples' bbox diagonal, whichever
+                                     ///< is larger: the polish keeps the fit the projection
+                                     ///< made (tips, ridges). Negative: no such limit
     double surface_normal_weight = 100;  ///< w of SurfaceAttraction
     double surface_tangent_weight = 1;   ///< w_t of SurfaceAttraction
     int release_rounds = 3;  ///< surface mode: the on-surface points start held on S; each
