@@ -3,13 +3,13 @@
 #include "skelhex/stages/untangle.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <numbers>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -501,13 +501,10 @@ std::vector<Vec3> sphere_samples(const Ball& ball, int n)
 /// The distance from each sample to the mesh's boundary (its quads as four triangles each).
 std::vector<double> boundary_distances(const HexMesh& mesh, const std::vector<Vec3>& samples)
 {
+    const TriMesh boundary = boundary_triangles(mesh, build_topology(mesh).boundary);
     std::vector<BvhTriangle> triangles;
-    for (const BoundaryQuad& quad : build_topology(mesh).boundary) {
-        std::array<Vec3, 4> c;
-        for (int i = 0; i < 4; ++i) c[i] = mesh.points[quad.corners[i]];
-        const Vec3 centre = 0.25 * (c[0] + c[1] + c[2] + c[3]);
-        for (int i = 0; i < 4; ++i) triangles.push_back({{c[i], c[(i + 1) % 4], centre}});
-    }
+    for (const auto& [a, b, c] : boundary.triangles)
+        triangles.push_back({{boundary.points[a], boundary.points[b], boundary.points[c]}});
     const TriangleBvh bvh(std::move(triangles));
     std::vector<double> distance;
     for (const Vec3& s : samples) distance.push_back(std::sqrt(bvh.closest(s).squared_distance));

@@ -3,7 +3,9 @@
 #include "skelhex/stages/boundary_coverage.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <utility>
 
 #include "skelhex/mesh/closest_on_triangle.h"
 #include "skelhex/mesh/triangle_bvh.h"
@@ -23,7 +25,10 @@ std::array<std::array<Vec3, 3>, 4> fan(const std::array<int, 4>& quad,
     std::array<Vec3, 4> c;
     for (int i = 0; i < 4; ++i) c[i] = point_at(pos, quad[i]);
     const Vec3 centre = 0.25 * (c[0] + c[1] + c[2] + c[3]);
-    return {{{c[0], c[1], centre}, {c[1], c[2], centre}, {c[2], c[3], centre}, {c[3], c[0], centre}}};
+    return {{{c[0], c[1], centre},
+             {c[1], c[2], centre},
+             {c[2], c[3], centre},
+             {c[3], c[0], centre}}};
 }
 
 double squared_distance(const Vec3& p, const std::array<std::array<Vec3, 3>, 4>& triangles)
