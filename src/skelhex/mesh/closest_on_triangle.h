@@ -7,6 +7,9 @@
 
 #include "skelhex/core/types.h"
 
+// Closest points on segments and triangles, inline for the inner loops that call them (the
+// TriangleBvh's traversal, the polish's coverage check).
+
 namespace skelhex::geometry {
 
 /// n / d for 0 <= n <= d, and 0 when d is 0, which rounding can give at a corner.
