@@ -7,6 +7,7 @@
 #include <cmath>
 #include <utility>
 
+#include "skelhex/core/parallel.h"
 #include "skelhex/mesh/closest_on_triangle.h"
 #include "skelhex/mesh/triangle_bvh.h"
 
@@ -58,11 +59,15 @@ BoundaryCoverage::BoundaryCoverage(const std::vector<BoundaryQuad>& boundary,
     const TriangleBvh bvh(std::move(triangles));
     std::vector<int> quad_of(samples.size());
     std::vector<double> distance(samples.size());
-    for (size_t s = 0; s < samples.size(); ++s) {
-        const BvhHit hit = bvh.closest(samples[s], s > 0 ? quad_of[s - 1] : no_index);
-        quad_of[s] = hit.id;
-        distance[s] = hit.squared_distance;
-    }
+    // The previous sample's quad is only a hint, which changes no answer: chunks are independent.
+    parallel_for(samples.size(), [&](size_t begin, size_t end) {
+        int hint = no_index;
+        for (size_t s = begin; s < end; ++s) {
+            const BvhHit hit = bvh.closest(samples[s], hint);
+            hint = quad_of[s] = hit.id;
+            distance[s] = hit.squared_distance;
+        }
+    });
     first_sample_.assign(quads_.size() + 1, 0);
     for (int q : quad_of) {
         if (q >= 0) ++first_sample_[q + 1];
