@@ -437,17 +437,24 @@ TEST(Untangle, result_is_deterministic)
     EXPECT_EQ(a.stats.n_evaluations, b.stats.n_evaluations);
 }
 
+/// The ball's boundary points attracted to its sphere.
+SurfaceAttraction sphere_attraction(const Ball& ball)
+{
+    SurfaceAttraction surface;
+    surface.on_surface = ball.is_boundary;
+    surface.closest_on_surface = [centre = ball.centre, radius = ball.radius](const Vec3& x) {
+        const Vec3 n = (x - centre).normalized();
+        return UntangleSurfacePoint{centre + radius * n, n};
+    };
+    return surface;
+}
+
 TEST(Untangle, surface_attraction_brings_a_free_boundary_onto_the_sphere)
 {
     // The ball with its boundary free: it starts on the cube and is attracted to the sphere.
     const Ball ball = tangled_ball(6);
     HexMesh cube = test::hex_grid(6, 6, 6);
-    SurfaceAttraction surface;
-    surface.on_surface = ball.is_boundary;
-    surface.closest_on_surface = [&](const Vec3& x) {
-        const Vec3 n = (x - ball.centre).normalized();
-        return UntangleSurfacePoint{ball.centre + ball.radius * n, n};
-    };
+    const SurfaceAttraction surface = sphere_attraction(ball);
     const std::vector<bool> locked(cube.points.size(), false);
     const UntangleResult r = untangle(cube, locked, ball_sizes(ball), surface);
     report("ball, attracted boundary", r.stats);
@@ -466,12 +473,7 @@ TEST(Untangle, surface_points_stay_on_the_surface_where_they_can)
     // sliding on the sphere only, so it stays on it exactly while the interior untangles.
     const Ball ball = pillowed(tangled_ball(6, 0.6, 3), 0.3);
     ASSERT_GT(n_inverted(ball.mesh), 0);
-    SurfaceAttraction surface;
-    surface.on_surface = ball.is_boundary;
-    surface.closest_on_surface = [&](const Vec3& x) {
-        const Vec3 n = (x - ball.centre).normalized();
-        return UntangleSurfacePoint{ball.centre + ball.radius * n, n};
-    };
+    const SurfaceAttraction surface = sphere_attraction(ball);
     const std::vector<bool> locked(ball.mesh.points.size(), false);
     const UntangleResult r = untangle(ball.mesh, locked, ball_sizes(ball), surface);
     report("pillowed ball, held boundary", r.stats);
@@ -517,12 +519,7 @@ TEST(Untangle, the_polish_does_not_uncover_the_surface)
     // its quads out and leave some of the sphere farther from the boundary than it was. With no
     // tolerance, no sample may end farther than it started.
     const Ball tangled = pillowed(tangled_ball(6, 0.6, 3), 0.3);
-    SurfaceAttraction surface;
-    surface.on_surface = tangled.is_boundary;
-    surface.closest_on_surface = [&](const Vec3& x) {
-        const Vec3 n = (x - tangled.centre).normalized();
-        return UntangleSurfacePoint{tangled.centre + tangled.radius * n, n};
-    };
+    SurfaceAttraction surface = sphere_attraction(tangled);
     const std::vector<bool> locked(tangled.mesh.points.size(), false);
     UntangleOptions no_limit;
     no_limit.polish_coverage = -1;

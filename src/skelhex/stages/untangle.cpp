@@ -876,6 +876,15 @@ public:
 private:
     void refresh_surface();
     BoundaryCoverage boundary_coverage();
+    /// The mesh's boundary quads, built on first use.
+    const std::vector<BoundaryQuad>& boundary()
+    {
+        if (!have_boundary_) {
+            boundary_ = build_topology(mesh_).boundary;
+            have_boundary_ = true;
+        }
+        return boundary_;
+    }
     void minimise(Objective& objective, Eigen::VectorXd& x);
 
     const HexMesh& mesh_;
@@ -906,11 +915,7 @@ void Untangler::refresh_surface()
         Vec3 n = sp.normal;
         if (!(n.squaredNorm() > 0)) n = x - sp.point;
         if (!(n.norm() > 1e-9 * target_size_[v])) {
-            if (!have_boundary_) {
-                boundary_ = build_topology(mesh_).boundary;
-                have_boundary_ = true;
-            }
-            if (fallback.empty()) fallback = boundary_normals(boundary_, pos_);
+            if (fallback.empty()) fallback = boundary_normals(boundary(), pos_);
             n = fallback[v];
         }
         const double length = n.norm();
@@ -923,10 +928,6 @@ void Untangler::refresh_surface()
 BoundaryCoverage Untangler::boundary_coverage()
 {
     if (!surface_ || surface_->coverage_samples.empty() || options_.polish_coverage < 0) return {};
-    if (!have_boundary_) {
-        boundary_ = build_topology(mesh_).boundary;
-        have_boundary_ = true;
-    }
     std::vector<Vec3> samples;
     samples.reserve(surface_->coverage_samples.size());
     Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
@@ -935,7 +936,7 @@ BoundaryCoverage Untangler::boundary_coverage()
         lo = lo.cwiseMin(samples.back());
         hi = hi.cwiseMax(samples.back());
     }
-    return BoundaryCoverage(boundary_, pos_, samples, options_.polish_coverage * (hi - lo).norm());
+    return BoundaryCoverage(boundary(), pos_, samples, options_.polish_coverage * (hi - lo).norm());
 }
 
 void Untangler::minimise(Objective& objective, Eigen::VectorXd& x)
