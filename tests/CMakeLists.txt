@@ -56,8 +56,9 @@ add_test(NAME cli.bad_usage_exits_1
   COMMAND sh -c "\"$<TARGET_FILE:skelhex_cli>\" quality --no-such-flag; test $? -eq 1")
 
 # End-to-end runs on every model of ../shared/data, each output checked by hexcheck against its
-# surface (label: models): the real (surface, skeleton) pairs, the synthetic shapes, and two
-# surfaces through automatic skeleton extraction.
+# surface (label: models): the real (surface, skeleton) pairs, the synthetic shapes, and three
+# surfaces through automatic skeleton extraction (DINOPET's first mesh misses the surface and its
+# edge ratio reaches 194: the retry from smoothed paths must mend it).
 set(SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data)
 set(MODEL_CASES
   "armadillo|surfaces/armadillo.obj|skeletons/armadillo.skel"
@@ -68,7 +69,8 @@ set(MODEL_CASES
   "dinosaur|surfaces/dinosaur.obj|skeletons/dinosaur.skel"
   "santa|surfaces/derived/santa_in_skel_frame.obj|skeletons/santa_edited.skel"
   "rockerarm|surfaces/rockerarm.obj|"
-  "clef|surfaces/derived/clef_hexboundary.obj|")
+  "clef|surfaces/derived/clef_hexboundary.obj|"
+  "dinopet_extracted|surfaces/dinopet.obj|")
 foreach(shape cone humanoid pretzel2 star3 star4 star6 torus tree3)
   list(APPEND MODEL_CASES "${shape}|synthetic/${shape}.obj|synthetic/${shape}.skel")
 endforeach()
@@ -83,7 +85,7 @@ foreach(case ${MODEL_CASES})
   endif()
   add_test(NAME models.mesh_${name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_and_check.sh $<TARGET_FILE:skelhex_cli>
-            ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/models
+            ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/models/${name}
             ${SHARED_DATA}/${surface} ${skeleton_arg})
   set_tests_properties(models.mesh_${name} PROPERTIES LABELS models SKIP_RETURN_CODE 77 TIMEOUT 600)
 endforeach()

@@ -95,7 +95,7 @@ TriMesh capsule(double radius, double length, int n_around = 32, int n_cap = 8, 
 }
 
 /// Checks the extracted skeleton of synthetic/<name>.obj against synthetic/<name>.skel.
-void expect_like_true_skeleton(const std::string& name)
+void expect_like_true_skeleton(const std::string& name, const ExtractSkeletonOptions& options = {})
 {
     const auto surface_path = test::shared_data("synthetic/" + name + ".obj");
     const auto skeleton_path = test::shared_data("synthetic/" + name + ".skel");
@@ -103,7 +103,7 @@ void expect_like_true_skeleton(const std::string& name)
     const TriMesh surface = repair_surface(read_tri_mesh(*surface_path).mesh).mesh;
     const Skeleton truth = read_skeleton(*skeleton_path).skeleton;
 
-    const ExtractedSkeleton extracted = extract_skeleton(surface);
+    const ExtractedSkeleton extracted = extract_skeleton(surface, options);
     const Topology want = topology(truth);
     const Topology got = topology(extracted.skeleton);
     EXPECT_EQ(got.leaves, want.leaves);
@@ -249,6 +249,23 @@ TEST(ExtractSkeleton, pretzel2_has_two_cycles_and_one_junction) { expect_like_tr
 TEST(ExtractSkeleton, tree3_has_five_leaves_and_three_junctions) { expect_like_true_skeleton("tree3"); }
 TEST(ExtractSkeleton, humanoid_has_five_leaves_and_two_junctions) { expect_like_true_skeleton("humanoid"); }
 TEST(ExtractSkeleton, cone_has_two_leaves_and_no_junction) { expect_like_true_skeleton("cone"); }
+
+// The pipeline's retry smooths the flow's paths before recentring (pipeline.h): the skeleton
+// must keep the shape's topology and stay near the true one, cycles included.
+ExtractSkeletonOptions with_smoothed_paths()
+{
+    ExtractSkeletonOptions options;
+    options.path_smoothing_rounds = 2;
+    return options;
+}
+TEST(ExtractSkeleton, humanoid_with_smoothed_paths_is_like_its_true_skeleton)
+{
+    expect_like_true_skeleton("humanoid", with_smoothed_paths());
+}
+TEST(ExtractSkeleton, pretzel2_with_smoothed_paths_is_like_its_true_skeleton)
+{
+    expect_like_true_skeleton("pretzel2", with_smoothed_paths());
+}
 
 TEST(ExtractSkeleton, rockerarm_has_exactly_one_cycle)
 {

@@ -8,6 +8,7 @@
 #include "skelhex/core/memory.h"
 #include "skelhex/core/timer.h"
 #include "skelhex/mesh/hex_topology.h"
+#include "skelhex/mesh/surface_distance.h"
 #include "skelhex/mesh/surface_index.h"
 #include "skelhex/quality/hex_quality.h"
 #include "skelhex/stages/refine_structure.h"
@@ -37,6 +38,11 @@ private:
     Timer timer_;
 };
 
+void report(StageClock* clock, const std::string& name, const std::string& summary)
+{
+    if (clock) clock->done(name, summary);
+}
+
 template <class... T>
 std::string cat(const T&... parts)
 {
@@ -58,14 +64,13 @@ void mesh_from_projection(const TubularStructure& gridded,
     r.projected =
         project_to_surface(gridded.mesh, gridded.point_origin, surface, index, projection);
     const ProjectionStats& pj = r.projected.stats;
-    if (clock)
-        clock->done("projection",
-                    cat(pj.n_boundary_points, " boundary points, ", pj.n_closest_fallbacks,
-                        " by closest point, ", pj.n_folded_quads, " folded quads -> ",
-                        pj.n_folded_quads_left));
+    report(
+        clock, "projection",
+        cat(pj.n_boundary_points, " boundary points, ", pj.n_closest_fallbacks,
+            " by closest point, ", pj.n_folded_quads, " folded quads -> ", pj.n_folded_quads_left));
 
     r.smoothed = smooth_interior(r.projected.mesh, r.projected.is_boundary);
-    if (clock) clock->done("interior smoothing", cat(r.smoothed.points.size(), " points"));
+    report(clock, "interior smoothing", cat(r.smoothed.points.size(), " points"));
 
     std::vector<bool> on_surface = r.projected.is_boundary;
     if (options.use_pillow) {
@@ -74,7 +79,7 @@ void mesh_from_projection(const TubularStructure& gridded,
         for (int copy : r.pillowed.point_copy) {
             if (copy != no_index) on_surface[copy] = true;
         }
-        if (clock) clock->done("pillowing", cat(r.pillowed.layer_owner.size(), " hexes added"));
+        report(clock, "pillowing", cat(r.pillowed.layer_owner.size(), " hexes added"));
     } else {
         r.pillowed = {r.smoothed, {}, std::vector<int>(r.smoothed.points.size(), no_index)};
     }
@@ -94,24 +99,136 @@ void mesh_from_projection(const TubularStructure& gridded,
     r.untangled =
         untangle(start, nothing_locked, mean_edge_lengths(start), attraction, options.untangle);
     const UntangleStats& us = r.untangled.stats;
-    if (clock)
-        clock->done("untangling", cat(us.n_inverted_before, " -> ", us.n_inverted_after,
-                                      " inverted, min SJ ", us.min_sj_after, ", ",
-                                      us.n_released_points, " surface points released (up to ",
-                                      us.max_surface_distance_rel, " h off)"));
+    report(clock, "untangling",
+           cat(us.n_inverted_before, " -> ", us.n_inverted_after, " inverted, min SJ ",
+               us.min_sj_after, ", ", us.n_released_points, " surface points released (up to ",
+               us.max_surface_distance_rel, " h off)"));
 
     r.optimized = raise_worst(r.untangled.mesh, nothing_locked, attraction, options.raise_worst);
     const RaiseWorstStats& rs = r.optimized.stats;
-    if (clock)
-        clock->done("optimisation", cat("min SJ ", rs.min_sj_before, " -> ", rs.min_sj_after,
-                                        ", mean SJ ", rs.mean_sj_before, " -> ", rs.mean_sj_after,
-                                        ", ", rs.n_rounds_kept, " rounds kept"));
+    report(
+        clock, "optimisation",
+        cat("min SJ ", rs.min_sj_before, " -> ", rs.min_sj_after, ", mean SJ ", rs.mean_sj_before,
+            " -> ", rs.mean_sj_after, ", ", rs.n_rounds_kept, " rounds kept"));
 }
 
 int n_inverted(const HexMesh& mesh)
 {
     const std::vector<double> sj = scaled_jacobians(mesh);
     return static_cast<int>(std::count_if(sj.begin(), sj.end(), [](double q) { return q <= 0; }));
+}
+
+/// The stages from the preparation of r.input_skeleton to the optimisation, into r, with the
+/// retries from the projection.
+void mesh_from_skeleton(const TriMesh& surface,
+                        const SurfaceIndex& index,
+                        const PipelineOptions& options,
+                        PipelineResult& r,
+                        StageClock* clock)
+{
+    r.prepared = prepare_skeleton(r.input_skeleton, index, options.skeleton);
+    const PrepareSkeletonStats& ps = r.prepared.stats;
+    report(clock, "skeleton",
+           cat(ps.n_nodes_before, " -> ", ps.n_nodes_after, " nodes, ", ps.n_nodes_moved_inside,
+               " moved inside, ", ps.n_junctions_merged, " junctions merged, ", ps.n_twigs_removed,
+               " twigs removed, ", ps.n_tips_blunted, " tips blunted"));
+
+    r.coarse = build_tubular_structure(r.prepared.skeleton, options.structure);
+    const TubularStructureStats& ts = r.coarse.stats;
+    report(clock, "tubular structure",
+           cat(r.coarse.mesh.hexes.size(), " hexes (", ts.n_junctions,
+               " junctions: ", ts.n_junctions - ts.n_fallback_junctions, " blocks, ",
+               ts.n_refined_blocks, " refined, ", ts.n_fallback_junctions,
+               " on the contact-surface fallback, ", ts.n_uncontained_junctions, " uncontained)"));
+
+    // A contact-surface junction comes already refined once (level 1), and then stays uniform.
+    if (options.resolution_scaling && r.coarse.level == 0) {
+        r.cones = detect_cones(r.coarse, r.prepared.skeleton, options.cones);
+        GradedStructure graded = grade_structure(r.coarse, r.cones, options.level);
+        r.grading = graded.stats;
+        r.gridded = std::move(graded.structure);
+    } else {
+        r.gridded = refine_structure(r.coarse, std::max(0, options.level - r.coarse.level));
+    }
+    const GradingStats& gs = r.grading;
+    report(clock, "gridding",
+           cat("level ", r.gridded.level, ": ", r.gridded.mesh.hexes.size(), " hexes, cones ",
+               gs.n_cones_1x1_to_2x2, " 1x1->2x2, ", gs.n_cones_2x2_to_4x4, " 2x2->4x4, ",
+               gs.n_cones_finer, " finer, ", gs.n_cones_dropped, " dropped"));
+
+    mesh_from_projection(r.gridded, surface, index, options, options.projection, r, clock);
+    // Over a small feature a few boundary quads can stay folded, and whether the untangling
+    // then frees every hex turns on the last bits of the projection (ARMADILLO left one
+    // inverted hex after a change of tie-breaking between equally close triangles, and none
+    // with any longer unfolding). Where no quad is left folded, more unfolding changes nothing.
+    ProjectionOptions projection = options.projection;
+    int before = n_inverted(r.optimized.mesh);
+    while (r.n_retries < options.max_retries && r.projected.stats.n_folded_quads_left > 0 &&
+           before > 0) {
+        ++r.n_retries;
+        projection.unfold_iterations = 4 * std::max(projection.unfold_iterations, 1);
+        PipelineResult again;
+        mesh_from_projection(r.gridded, surface, index, options, projection, again, nullptr);
+        const int after = n_inverted(again.optimized.mesh);
+        const bool better =
+            after < before || (after == before &&
+                               again.optimized.stats.min_sj_after > r.optimized.stats.min_sj_after);
+        report(clock, "retry",
+               cat(projection.unfold_iterations, " unfolding iterations: ", before, " -> ", after,
+                   " inverted, min SJ ", again.optimized.stats.min_sj_after,
+                   better ? ", kept" : ", not kept"));
+        if (!better) continue;
+        before = after;
+        r.projected = std::move(again.projected);
+        r.smoothed = std::move(again.smoothed);
+        r.pillowed = std::move(again.pillowed);
+        r.untangled = std::move(again.untangled);
+        r.optimized = std::move(again.optimized);
+    }
+}
+
+/// The Hausdorff distance between the boundary of a mesh and the surface, over the vertices of
+/// both (the boundary quads' centres among them), relative to the surface's diagonal: it does
+/// not depend on the sampling of the final report.
+double boundary_distance(const HexMesh& mesh, const TriMesh& surface, const SurfaceIndex& index)
+{
+    const TriMesh boundary = boundary_triangles(mesh, build_topology(mesh).boundary);
+    const SurfaceDistance d = surface_distance(boundary, surface, index, {.n_samples = 0});
+    return d.diagonal > 0 ? d.hausdorff / d.diagonal : 0;
+}
+
+/// The flow's path can zigzag at a thin bend (DINOPET's elbows), and the mesh then misses the
+/// surface. Smoothed paths mend that there but shrink rings and move cones elsewhere (rockerarm,
+/// SANTA), so a mesh from an extracted skeleton is made again from smoothed paths only when it
+/// misses the surface by more than options.extraction_retry_distance; the better is kept: fewer
+/// inverted hexes, then nearer the surface.
+void retry_with_smoothed_paths(const TriMesh& surface,
+                               const SurfaceIndex& index,
+                               const PipelineOptions& options,
+                               PipelineResult& r,
+                               StageClock& clock)
+{
+    if (!(options.extraction_retry_distance > 0)) return;
+    const double distance = boundary_distance(r.optimized.mesh, surface, index);
+    if (!(distance > options.extraction_retry_distance)) return;
+    PipelineOptions smoothed = options;
+    smoothed.extraction.path_smoothing_rounds = options.extraction_retry_smoothing;
+    PipelineResult again;
+    again.input_skeleton = extract_skeleton(surface, index, smoothed.extraction).skeleton;
+    again.skeleton_was_extracted = true;
+    again.skeleton_smoothing_rounds = smoothed.extraction.path_smoothing_rounds;
+    mesh_from_skeleton(surface, index, smoothed, again, nullptr);
+    const double distance_again = boundary_distance(again.optimized.mesh, surface, index);
+    const int before = n_inverted(r.optimized.mesh);
+    const int after = n_inverted(again.optimized.mesh);
+    const bool better = after < before || (after == before && distance_again < distance);
+    clock.done("skeleton retry",
+               cat(again.skeleton_smoothing_rounds, " rounds of path smoothing: ", 100 * distance,
+                   " -> ", 100 * distance_again, " % of the diagonal off the surface, ", before,
+                   " -> ", after, " inverted", better ? ", kept" : ", not kept"));
+    if (!better) return;
+    again.stages = std::move(r.stages);
+    r = std::move(again);
 }
 
 }  // namespace
@@ -135,66 +252,8 @@ PipelineResult run_pipeline(const TriMesh& surface,
                                               skeleton_cycles(r.input_skeleton), " cycles"));
     }
 
-    r.prepared = prepare_skeleton(r.input_skeleton, index, options.skeleton);
-    const PrepareSkeletonStats& ps = r.prepared.stats;
-    clock.done("skeleton",
-               cat(ps.n_nodes_before, " -> ", ps.n_nodes_after, " nodes, ", ps.n_nodes_moved_inside,
-                   " moved inside, ", ps.n_junctions_merged, " junctions merged, ",
-                   ps.n_twigs_removed, " twigs removed, ", ps.n_tips_blunted, " tips blunted"));
-
-    r.coarse = build_tubular_structure(r.prepared.skeleton, options.structure);
-    const TubularStructureStats& ts = r.coarse.stats;
-    clock.done("tubular structure",
-               cat(r.coarse.mesh.hexes.size(), " hexes (", ts.n_junctions, " junctions: ",
-                   ts.n_junctions - ts.n_fallback_junctions, " blocks, ", ts.n_refined_blocks,
-                   " refined, ", ts.n_fallback_junctions, " on the contact-surface fallback, ",
-                   ts.n_uncontained_junctions, " uncontained)"));
-
-    // A contact-surface junction comes already refined once (level 1), and then stays uniform.
-    if (options.resolution_scaling && r.coarse.level == 0) {
-        r.cones = detect_cones(r.coarse, r.prepared.skeleton, options.cones);
-        GradedStructure graded = grade_structure(r.coarse, r.cones, options.level);
-        r.grading = graded.stats;
-        r.gridded = std::move(graded.structure);
-    } else {
-        r.gridded = refine_structure(r.coarse, std::max(0, options.level - r.coarse.level));
-    }
-    const GradingStats& gs = r.grading;
-    clock.done("gridding",
-               cat("level ", r.gridded.level, ": ", r.gridded.mesh.hexes.size(), " hexes, cones ",
-                   gs.n_cones_1x1_to_2x2, " 1x1->2x2, ", gs.n_cones_2x2_to_4x4, " 2x2->4x4, ",
-                   gs.n_cones_finer, " finer, ", gs.n_cones_dropped, " dropped"));
-
-    mesh_from_projection(r.gridded, surface, index, options, options.projection, r, &clock);
-    // Over a small feature a few boundary quads can stay folded, and whether the untangling
-    // then frees every hex turns on the last bits of the projection (ARMADILLO left one
-    // inverted hex after a change of tie-breaking between equally close triangles, and none
-    // with any longer unfolding). Where no quad is left folded, more unfolding changes nothing.
-    ProjectionOptions projection = options.projection;
-    int before = n_inverted(r.optimized.mesh);
-    while (r.n_retries < options.max_retries && r.projected.stats.n_folded_quads_left > 0 &&
-           before > 0) {
-        ++r.n_retries;
-        projection.unfold_iterations = 4 * std::max(projection.unfold_iterations, 1);
-        PipelineResult again;
-        mesh_from_projection(r.gridded, surface, index, options, projection, again, nullptr);
-        const int after = n_inverted(again.optimized.mesh);
-        const bool better =
-            after < before || (after == before &&
-                               again.optimized.stats.min_sj_after > r.optimized.stats.min_sj_after);
-        clock.done("retry",
-                   cat(projection.unfold_iterations, " unfolding iterations: ", before, " -> ",
-                       after, " inverted, min SJ ", again.optimized.stats.min_sj_after,
-                       better ? ", kept" : ", not kept"));
-        if (!better) continue;
-        before = after;
-        r.projected = std::move(again.projected);
-        r.smoothed = std::move(again.smoothed);
-        r.pillowed = std::move(again.pillowed);
-        r.untangled = std::move(again.untangled);
-        r.optimized = std::move(again.optimized);
-    }
-
+    mesh_from_skeleton(surface, index, options, r, &clock);
+    if (r.skeleton_was_extracted) retry_with_smoothed_paths(surface, index, options, r, clock);
     r.quality = evaluate_quality(r.optimized.mesh, surface, index, options.report_distance);
     clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));
     return r;

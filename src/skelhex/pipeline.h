@@ -42,6 +42,12 @@ struct PipelineOptions {
     /// again from the projection, at most this many times, each with 4 times the unfolding
     /// iterations of the one before; the best is kept.
     int max_retries = 2;
+    /// A mesh from an extracted skeleton whose boundary lies farther from the surface than this
+    /// fraction of its diagonal (the largest distance over the vertices of both) is made again
+    /// from the skeleton extracted with `extraction_retry_smoothing` rounds of path smoothing;
+    /// the better is kept: fewer inverted hexes, then nearer. 0 turns it off.
+    double extraction_retry_distance = 0.03;
+    int extraction_retry_smoothing = 2;
     /// The final report's distance to the surface. 20 000 random samples a side, besides every
     /// vertex of both: on the 17 shared models, against hexcheck's 200 000, the mean is within
     /// 2.1 % and the Hausdorff distance within 5.4 % (with 50 000: 2.2 % and 4.7 %), at half the
@@ -61,6 +67,7 @@ struct StageReport {
 struct PipelineResult {
     Skeleton input_skeleton;  ///< as given, or as extracted
     bool skeleton_was_extracted = false;
+    int skeleton_smoothing_rounds = 0;  ///< of the extracted paths (2 when the retry was kept)
     PreparedSkeleton prepared;
     TubularStructure coarse;
     std::vector<Cone> cones;  ///< detected on the coarse structure (resolution scaling)

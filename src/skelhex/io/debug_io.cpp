@@ -58,6 +58,7 @@ std::string pipeline_stats_json(const PipelineResult& r)
     j["stages"] = stages;
     j["seconds_total"] = total;
     j["skeleton"] = {{"extracted", r.skeleton_was_extracted},
+                     {"path_smoothing_rounds", r.skeleton_smoothing_rounds},
                      {"input_nodes", r.input_skeleton.points.size()},
                      {"prepared_nodes", r.prepared.skeleton.points.size()},
                      {"cycles", skeleton_cycles(r.prepared.skeleton)}};

@@ -543,6 +543,27 @@ bool remove_one_tiny_cycle(Skeleton& s, int genus)
     return true;
 }
 
+/// Rounds of Laplacian smoothing of the nodes of valence 2, each moving half-way to the
+/// midpoint of its two neighbours; their radii are measured again. The flow's path can zigzag
+/// at a thin bend, out of the surface and back, where recentring steps along the zigzag.
+void smooth_paths(Skeleton& s, const SurfaceIndex& index, int rounds)
+{
+    if (rounds <= 0) return;
+    const auto adjacency = skeleton_adjacency(s);
+    for (int round = 0; round < rounds; ++round) {
+        std::vector<Vec3> moved = s.points;
+        for (size_t v = 0; v < s.points.size(); ++v) {
+            if (adjacency[v].size() != 2) continue;
+            const Vec3 mid = 0.5 * (s.points[adjacency[v][0]] + s.points[adjacency[v][1]]);
+            moved[v] = s.points[v] + 0.5 * (mid - s.points[v]);
+        }
+        s.points = std::move(moved);
+    }
+    for (size_t v = 0; v < s.points.size(); ++v) {
+        if (adjacency[v].size() == 2) s.radii[v] = index.distance(s.points[v]);
+    }
+}
+
 /// Moves every node of valence 2, within the plane normal to the skeleton there, towards the
 /// centre of its largest inscribed disc: steps away from the closest surface point, shrinking
 /// geometrically, kept when the distance to the surface grew. The flow cuts the inside of bends
@@ -799,6 +820,7 @@ ExtractedSkeleton extract_checked(const CheckedSurface& checked,
             break;
         }
     }
+    smooth_paths(s, index, options.path_smoothing_rounds);
     if (options.recenter_nodes) stats.n_nodes_recentred = recenter_nodes(s, index);
     if (options.recenter_junctions) stats.n_junctions_recentred = recenter_junctions(s, index);
     s = densify(s, index, options.max_spacing);

@@ -31,6 +31,7 @@ struct ExtractSkeletonOptions {
     /// more than about 145), are one crossing of tubes split in two by the flow (the pretzel's
     /// shared node): merged when the arc is shorter than factor * max(r_a, r_b).
     double crossing_factor = 6.0;
+    int path_smoothing_rounds = 0;   ///< Laplacian smoothing of the arcs before recentring
     bool recenter_nodes = true;      ///< move nodes to the medial ridge of their normal plane
     bool recenter_junctions = true;  ///< move junctions to where their straight arcs meet
     double max_spacing = 0.5;        ///< nodes at most this fraction of the local radius apart
