@@ -267,6 +267,22 @@ TEST(ExtractSkeleton, pretzel2_with_smoothed_paths_is_like_its_true_skeleton)
     expect_like_true_skeleton("pretzel2", with_smoothed_paths());
 }
 
+// The retry refines the first extraction's cleaned graph instead of running the flow again: the
+// same skeleton, bit for bit, as a whole extraction with the retry's options.
+TEST(ExtractSkeleton, refining_the_cleaned_graph_gives_the_whole_extraction)
+{
+    const TriMesh surface = capsule(1.0, 6.0);
+    const SurfaceIndex index(surface);
+    const ExtractedSkeleton first = extract_skeleton(surface, index);
+    const ExtractedSkeleton whole = extract_skeleton(surface, index, with_smoothed_paths());
+    const Skeleton refined = refine_extracted_skeleton(first.cleaned, index, with_smoothed_paths());
+    EXPECT_EQ(refined.points, whole.skeleton.points);
+    EXPECT_EQ(refined.radii, whole.skeleton.radii);
+    EXPECT_EQ(refined.edges, whole.skeleton.edges);
+    EXPECT_EQ(refine_extracted_skeleton(first.cleaned, index, {}).points, first.skeleton.points);
+    EXPECT_NE(refined.points, first.skeleton.points);
+}
+
 TEST(ExtractSkeleton, rockerarm_has_exactly_one_cycle)
 {
     const auto path = test::shared_data("surfaces/rockerarm.obj");

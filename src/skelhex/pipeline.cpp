@@ -202,9 +202,11 @@ double boundary_distance(const HexMesh& mesh, const TriMesh& surface, const Surf
 /// SANTA), so a mesh from an extracted skeleton is made again from smoothed paths only when it
 /// misses the surface by more than options.extraction_retry_distance; the better is kept: fewer
 /// inverted hexes, then nearer the surface.
+/// `cleaned` is the extraction's graph before its last steps (ExtractedSkeleton::cleaned).
 void retry_with_smoothed_paths(const TriMesh& surface,
                                const SurfaceIndex& index,
                                const PipelineOptions& options,
+                               const Skeleton& cleaned,
                                PipelineResult& r,
                                StageClock& clock)
 {
@@ -214,7 +216,7 @@ void retry_with_smoothed_paths(const TriMesh& surface,
     PipelineOptions smoothed = options;
     smoothed.extraction.path_smoothing_rounds = options.extraction_retry_smoothing;
     PipelineResult again;
-    again.input_skeleton = extract_skeleton(surface, index, smoothed.extraction).skeleton;
+    again.input_skeleton = refine_extracted_skeleton(cleaned, index, smoothed.extraction);
     again.skeleton_was_extracted = true;
     again.skeleton_smoothing_rounds = smoothed.extraction.path_smoothing_rounds;
     mesh_from_skeleton(surface, index, smoothed, again, nullptr);
@@ -243,17 +245,21 @@ PipelineResult run_pipeline(const TriMesh& surface,
     const SurfaceIndex index(surface);
     clock.done("surface index", cat(surface.triangles.size(), " triangles"));
 
+    Skeleton cleaned;  // of the extraction, for its retry
     if (skeleton) {
         r.input_skeleton = *skeleton;
     } else {
-        r.input_skeleton = extract_skeleton(surface, index, options.extraction).skeleton;
+        ExtractedSkeleton extracted = extract_skeleton(surface, index, options.extraction);
+        r.input_skeleton = std::move(extracted.skeleton);
+        cleaned = std::move(extracted.cleaned);
         r.skeleton_was_extracted = true;
         clock.done("skeleton extraction", cat(r.input_skeleton.points.size(), " nodes, ",
                                               skeleton_cycles(r.input_skeleton), " cycles"));
     }
 
     mesh_from_skeleton(surface, index, options, r, &clock);
-    if (r.skeleton_was_extracted) retry_with_smoothed_paths(surface, index, options, r, clock);
+    if (r.skeleton_was_extracted)
+        retry_with_smoothed_paths(surface, index, options, cleaned, r, clock);
     r.quality = evaluate_quality(r.optimized.mesh, surface, index, options.report_distance);
     clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));
     return r;

@@ -764,6 +764,18 @@ Skeleton densify(const Skeleton& s, const SurfaceIndex& index, double max_spacin
     return out;
 }
 
+/// The steps after the clean-up: path smoothing, recentring, densifying.
+Skeleton refine(Skeleton s,
+                const SurfaceIndex& index,
+                const ExtractSkeletonOptions& options,
+                ExtractSkeletonStats& stats)
+{
+    smooth_paths(s, index, options.path_smoothing_rounds);
+    if (options.recenter_nodes) stats.n_nodes_recentred = recenter_nodes(s, index);
+    if (options.recenter_junctions) stats.n_junctions_recentred = recenter_junctions(s, index);
+    return densify(s, index, options.max_spacing);
+}
+
 /// extract_skeleton on a checked surface, `index` being of its triangles in their order.
 ExtractedSkeleton extract_checked(const CheckedSurface& checked,
                                   const SurfaceIndex& index,
@@ -820,10 +832,8 @@ ExtractedSkeleton extract_checked(const CheckedSurface& checked,
             break;
         }
     }
-    smooth_paths(s, index, options.path_smoothing_rounds);
-    if (options.recenter_nodes) stats.n_nodes_recentred = recenter_nodes(s, index);
-    if (options.recenter_junctions) stats.n_junctions_recentred = recenter_junctions(s, index);
-    s = densify(s, index, options.max_spacing);
+    result.cleaned = s;
+    s = refine(std::move(s), index, options, stats);
 
     const auto valence = skeleton_valences(s);
     stats.n_nodes = static_cast<int>(s.points.size());
@@ -853,6 +863,14 @@ ExtractedSkeleton extract_skeleton(const TriMesh& surface,
     // Renumbering the points keeps the triangles and their order, so `index` answers for
     // the checked surface too.
     return extract_checked(check_closed_manifold(surface), index, options, timer);
+}
+
+Skeleton refine_extracted_skeleton(const Skeleton& cleaned,
+                                   const SurfaceIndex& index,
+                                   const ExtractSkeletonOptions& options)
+{
+    ExtractSkeletonStats unused;
+    return refine(cleaned, index, options, unused);
 }
 
 }  // namespace skelhex

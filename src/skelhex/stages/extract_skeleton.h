@@ -59,6 +59,9 @@ struct ExtractSkeletonStats {
 struct ExtractedSkeleton {
     Skeleton skeleton;  ///< radii = distance to the surface
     ExtractSkeletonStats stats;
+    /// The flow's graph after the clean-up, before path smoothing, recentring and densifying:
+    /// what refine_extracted_skeleton starts from.
+    Skeleton cleaned;
 };
 
 /// Extracts a skeleton. Throws InputError when the surface is not closed and manifold, or when
@@ -70,5 +73,13 @@ ExtractedSkeleton extract_skeleton(const TriMesh& surface,
 ExtractedSkeleton extract_skeleton(const TriMesh& surface,
                                    const SurfaceIndex& index,
                                    const ExtractSkeletonOptions& options = {});
+
+/// The last steps of the extraction (path smoothing, recentring, densifying) on the `cleaned`
+/// graph of an extract_skeleton result, with other options for them: the flow, the costly
+/// part, is not run again. Gives extract_skeleton(surface, index, options).skeleton whenever
+/// `options` differs from those of `cleaned` in those steps only.
+Skeleton refine_extracted_skeleton(const Skeleton& cleaned,
+                                   const SurfaceIndex& index,
+                                   const ExtractSkeletonOptions& options);
 
 }  // namespace skelhex
