@@ -40,12 +40,6 @@ add_dependencies(skelhex_tests skelhex_cli)
 skelhex_set_warnings(skelhex_tests)
 gtest_discover_tests(skelhex_tests DISCOVERY_TIMEOUT 60)
 
-# The README's main job, checked by hexcheck.
-add_test(NAME cli.mesh_of_example
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_and_check.sh $<TARGET_FILE:skelhex_cli>
-          ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/example
-          ${PROJECT_SOURCE_DIR}/examples/bent_tube.obj ${PROJECT_SOURCE_DIR}/examples/bent_tube.skel)
-set_tests_properties(cli.mesh_of_example PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME cli.quality_threads_agree
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/quality_threads.sh $<TARGET_FILE:skelhex_cli>
           ${CMAKE_CURRENT_BINARY_DIR}/quality_threads
@@ -55,37 +49,37 @@ set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "skelhex [0-
 add_test(NAME cli.bad_usage_exits_1
   COMMAND sh -c "\"$<TARGET_FILE:skelhex_cli>\" quality --no-such-flag; test $? -eq 1")
 
-# End-to-end runs on every model of ../shared/data, each output checked by hexcheck against its
-# surface (label: models): the real (surface, skeleton) pairs, the synthetic shapes, and three
-# surfaces through automatic skeleton extraction (DINOPET's first mesh misses the surface and its
-# edge ratio reaches 194: the retry from smoothed paths must mend it).
-set(SHARED_DATA ${PROJECT_SOURCE_DIR}/../shared/data)
-set(MODEL_CASES
-  "armadillo|surfaces/armadillo.obj|skeletons/armadillo.skel"
-  "big_buddy|surfaces/big_buddy.obj|skeletons/big_buddy.skel"
-  "block|surfaces/derived/block_hexboundary.obj|skeletons/block.skel"
-  "cactus|surfaces/cactus.obj|skeletons/cactus.skel"
-  "dinopet|surfaces/dinopet.obj|skeletons/dinopet.skel"
-  "dinosaur|surfaces/dinosaur.obj|skeletons/dinosaur.skel"
-  "santa|surfaces/derived/santa_in_skel_frame.obj|skeletons/santa_edited.skel"
-  "rockerarm|surfaces/rockerarm.obj|"
-  "clef|surfaces/derived/clef_hexboundary.obj|"
-  "dinopet_extracted|surfaces/dinopet.obj|")
-foreach(shape cone humanoid pretzel2 star3 star4 star6 torus tree3)
-  list(APPEND MODEL_CASES "${shape}|synthetic/${shape}.obj|synthetic/${shape}.skel")
-endforeach()
-foreach(case ${MODEL_CASES})
-  string(REPLACE "|" ";" fields "${case}")
+# End to end on every model of tests/model_gates.tsv: meshed by the CLI, then checked by hexcheck
+# against that model's gates (tests/check_model.py). Models of ../shared/data carry the label
+# models; those marked asan also the label sanitized, which the sanitizer pass runs. The
+# repository's own example is the README's main job: cli.mesh_of_example, in every pass.
+file(STRINGS model_gates.tsv gate_rows REGEX "^[^#]")
+list(POP_FRONT gate_rows)  # the header
+foreach(row ${gate_rows})
+  string(REPLACE "\t" ";" fields "${row}")
   list(GET fields 0 name)
-  list(GET fields 1 surface)
-  list(GET fields 2 skeleton)
-  set(skeleton_arg "")
-  if(skeleton)
-    set(skeleton_arg ${SHARED_DATA}/${skeleton})
+  list(GET fields 2 surface)
+  list(GET fields 10 asan)
+  if(surface MATCHES "^\\.\\./shared/")
+    set(test_name models.mesh_${name})
+    set(labels models)
+    if(asan STREQUAL "yes")
+      list(APPEND labels sanitized)
+    endif()
+  else()
+    set(test_name cli.mesh_of_example)
+    set(labels "")
   endif()
-  add_test(NAME models.mesh_${name}
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mesh_and_check.sh $<TARGET_FILE:skelhex_cli>
-            ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/models/${name}
-            ${SHARED_DATA}/${surface} ${skeleton_arg})
-  set_tests_properties(models.mesh_${name} PROPERTIES LABELS models SKIP_RETURN_CODE 77 TIMEOUT 600)
+  add_test(NAME ${test_name}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_model.py $<TARGET_FILE:skelhex_cli>
+            ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/models/${name} ${name})
+  set_tests_properties(${test_name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  if(labels)
+    set_tests_properties(${test_name} PROPERTIES LABELS "${labels}")
+  endif()
 endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS model_gates.tsv)
+
+# The README's table of guarantees is generated from the gates: the two must agree.
+add_test(NAME readme.model_gates_match
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/model_gates.py --check-readme ${PROJECT_SOURCE_DIR}/README.md)

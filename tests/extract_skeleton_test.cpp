@@ -99,7 +99,7 @@ void expect_like_true_skeleton(const std::string& name, const ExtractSkeletonOpt
 {
     const auto surface_path = test::shared_data("synthetic/" + name + ".obj");
     const auto skeleton_path = test::shared_data("synthetic/" + name + ".skel");
-    if (!surface_path || !skeleton_path) GTEST_SKIP() << "shared data not found";
+    if (!surface_path || !skeleton_path) SKELHEX_SKIP_WITHOUT("shared data not found");
     const TriMesh surface = repair_surface(read_tri_mesh(*surface_path).mesh).mesh;
     const Skeleton truth = read_skeleton(*skeleton_path).skeleton;
 
@@ -286,7 +286,7 @@ TEST(ExtractSkeleton, refining_the_cleaned_graph_gives_the_whole_extraction)
 TEST(ExtractSkeleton, rockerarm_has_exactly_one_cycle)
 {
     const auto path = test::shared_data("surfaces/rockerarm.obj");
-    if (!path) GTEST_SKIP() << "shared data not found";
+    if (!path) SKELHEX_SKIP_WITHOUT("shared data not found");
     const TriMesh surface = repair_surface(read_tri_mesh(*path).mesh).mesh;
     const ExtractedSkeleton extracted = extract_skeleton(surface);
     EXPECT_EQ(extracted.stats.genus, 1);
@@ -299,7 +299,7 @@ TEST(ExtractSkeleton, rockerarm_has_exactly_one_cycle)
 TEST(ExtractSkeleton, rockerarm_loop_goes_round_the_hole)
 {
     const auto path = test::shared_data("surfaces/rockerarm.obj");
-    if (!path) GTEST_SKIP() << "shared data not found";
+    if (!path) SKELHEX_SKIP_WITHOUT("shared data not found");
     const TriMesh surface = repair_surface(read_tri_mesh(*path).mesh).mesh;
     const SurfaceIndex index(surface);
     const Skeleton s = extract_skeleton(surface).skeleton;

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <numbers>
 #include <random>
@@ -149,10 +150,18 @@ std::filesystem::path temp_dir()
     return dir;
 }
 
+void missing_requirement(const std::string& what)
+{
+    if (std::getenv("CI")) ADD_FAILURE() << what << " (required when CI is set)";
+}
+
 std::optional<std::filesystem::path> shared_data(const std::string& relative)
 {
     const std::filesystem::path path = std::filesystem::path(SKELHEX_SHARED_DATA) / relative;
-    if (!std::filesystem::exists(path)) return std::nullopt;
+    if (!std::filesystem::exists(path)) {
+        missing_requirement("shared data not found: " + path.string());
+        return std::nullopt;
+    }
     return path;
 }
 
@@ -183,6 +192,7 @@ std::optional<std::filesystem::path> hexcheck()
         if (run_command("/usr/bin/python3 -c 'import numpy, scipy' 2>/dev/null").exit_code != 0) return std::nullopt;
         return path;
     }();
+    if (!found) missing_requirement(std::string("hexcheck or python3-numpy/scipy not available: ") + SKELHEX_HEXCHECK);
     return found;
 }
 

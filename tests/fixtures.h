@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -11,6 +12,15 @@
 #include "skelhex/mesh/hex_mesh.h"
 #include "skelhex/mesh/skeleton.h"
 #include "skelhex/mesh/tri_mesh.h"
+
+/// Skips the running test for want of something it needs (the shared data, the checker), with
+/// `message`; fails it instead when the environment variable CI is set, so that nothing fades
+/// quietly there. A statement: `if (!path) SKELHEX_SKIP_WITHOUT("not found: " << *path);`.
+#define SKELHEX_SKIP_WITHOUT(message)                                                  \
+    do {                                                                                \
+        if (std::getenv("CI")) FAIL() << message << " (required when CI is set)";      \
+        GTEST_SKIP() << message;                                                        \
+    } while (false)
 
 namespace skelhex::test {
 
@@ -45,10 +55,15 @@ int add_graded_arm(Skeleton& s, int from, const Vec3& dir, int n_nodes,
 /// A fresh empty directory under the system temp dir, named after the running test.
 std::filesystem::path temp_dir();
 
-/// Path of a file of ../shared/data, or nothing when the folder is absent.
+/// Records a test failure when the environment variable CI is set, where a test may not skip
+/// for want of `what` (the shared data, the checker); elsewhere the caller skips.
+void missing_requirement(const std::string& what);
+
+/// Path of a file of ../shared/data, or nothing when it is absent (a failure when CI is set).
 std::optional<std::filesystem::path> shared_data(const std::string& relative);
 
-/// Path of hexcheck when it and python3 with numpy can run here, or nothing.
+/// Path of hexcheck when it and python3 with numpy can run here, or nothing (a failure when CI
+/// is set).
 std::optional<std::filesystem::path> hexcheck();
 
 /// Runs a shell command; returns its exit code and stdout.

@@ -154,7 +154,7 @@ std::optional<std::string> hexcheck_command()
 void expect_hexcheck_accepts(const std::string& file_name)
 {
     const std::optional<std::string> hexcheck = hexcheck_command();
-    if (!hexcheck) GTEST_SKIP() << "hexcheck or python3-numpy not found: " << SKELHEX_HEXCHECK;
+    if (!hexcheck) SKELHEX_SKIP_WITHOUT("hexcheck or python3-numpy not found: " << SKELHEX_HEXCHECK);
     const fs::path path = test::temp_dir() / file_name;
     const HexMesh mesh = jittered_grid();
     write_hex_mesh(path, mesh, two_fields(mesh));
@@ -175,7 +175,7 @@ struct ReferenceMesh {
 void expect_reference_counts(const std::string& folder, const std::vector<ReferenceMesh>& meshes)
 {
     const fs::path dir = fs::path(SKELHEX_SHARED_DATA) / folder;
-    if (!fs::is_directory(dir)) GTEST_SKIP() << "shared data not found: " << dir.string();
+    if (!fs::is_directory(dir)) SKELHEX_SKIP_WITHOUT("shared data not found: " << dir.string());
     for (const ReferenceMesh& reference : meshes) {
         SCOPED_TRACE(reference.file);
         const HexMesh mesh = read_hex_mesh(dir / reference.file);
@@ -620,7 +620,7 @@ TEST(HexMeshIo, reads_every_competitor_mesh)
 TEST(HexMeshIo, reads_santa_in_well_under_half_a_second)
 {
     const fs::path path = fs::path(SKELHEX_SHARED_DATA) / "reference_hex/lmps16/santa.mesh";
-    if (!fs::exists(path)) GTEST_SKIP() << "shared data not found: " << path.string();
+    if (!fs::exists(path)) SKELHEX_SKIP_WITHOUT("shared data not found: " << path.string());
     const auto start = std::chrono::steady_clock::now();
     const HexMesh mesh = read_hex_mesh(path);
     const double seconds =

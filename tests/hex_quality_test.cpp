@@ -205,7 +205,7 @@ std::vector<double> read_numbers(const std::filesystem::path& path)
 
 TEST(QualityReport, agrees_with_hexcheck_on_random_distorted_hexes)
 {
-    if (!test::hexcheck()) GTEST_SKIP() << "hexcheck or python3-numpy not available";
+    if (!test::hexcheck()) SKELHEX_SKIP_WITHOUT("hexcheck or python3-numpy not available");
     HexMesh mesh;
     std::mt19937_64 random(7);
     auto uniform = [&] { return static_cast<double>(random() >> 11) * 0x1.0p-53 * 2 - 1; };
@@ -245,8 +245,8 @@ class ReferenceMesh : public ::testing::TestWithParam<std::string> {};
 TEST_P(ReferenceMesh, quality_agrees_with_hexcheck)
 {
     const auto path = test::shared_data("reference_hex/" + GetParam());
-    if (!path) GTEST_SKIP() << "shared data not found: reference_hex/" << GetParam();
-    if (!test::hexcheck()) GTEST_SKIP() << "hexcheck or python3-numpy not available";
+    if (!path) SKELHEX_SKIP_WITHOUT("shared data not found: reference_hex/" << GetParam());
+    if (!test::hexcheck()) SKELHEX_SKIP_WITHOUT("hexcheck or python3-numpy not available");
     const QualityReport ours = evaluate_quality(read_hex_mesh(*path));
     const nlohmann::json theirs = run_hexcheck(*path);
     const auto& sj = theirs["scaled_jacobian"];

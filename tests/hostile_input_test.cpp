@@ -125,7 +125,7 @@ TEST(HostileInput, a_skeleton_that_does_not_fit_its_surface_fails_cleanly)
     // outside block_vhacd.off, node 0 by 12 % of its diagonal.
     const auto surface = test::shared_data("surfaces/block_vhacd.off");
     const auto skeleton = test::shared_data("skeletons/block.skel");
-    if (!surface || !skeleton) GTEST_SKIP() << "shared data not found";
+    if (!surface || !skeleton) SKELHEX_SKIP_WITHOUT("shared data not found");
     const fs::path out = test::temp_dir() / "misfit.mesh";
     const auto result = test::run_command(test::quoted(SKELHEX_CLI) + " -q mesh " +
                                           test::quoted(*surface) + " " + test::quoted(*skeleton) +
@@ -142,7 +142,7 @@ TEST(HostileInput, check_says_how_far_outside_a_skeleton_in_another_frame_lies)
     // SANTA's skeleton belongs to santa_in_skel_frame.obj, not santa.off (the data README).
     const auto surface = test::shared_data("surfaces/santa.off");
     const auto skeleton = test::shared_data("skeletons/santa_edited.skel");
-    if (!surface || !skeleton) GTEST_SKIP() << "shared data not found";
+    if (!surface || !skeleton) SKELHEX_SKIP_WITHOUT("shared data not found");
     const auto result = test::run_command(test::quoted(SKELHEX_CLI) + " -q check " +
                                           test::quoted(*surface) + " " + test::quoted(*skeleton));
     EXPECT_EQ(result.exit_code, 0) << result.output;

@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include "fixtures.h"
 #include "skelhex/core/error.h"
 #include "skelhex/io/skeleton_io.h"
 #include "skelhex/io/tri_mesh_io.h"
@@ -982,7 +983,7 @@ std::vector<ModelCase> model_cases()
 TEST(PrepareSkeleton, shared_models_end_inside_with_cycles_and_leaves_kept)
 {
     const fs::path data = SKELHEX_SHARED_DATA;
-    if (!fs::exists(data / "skeletons")) GTEST_SKIP() << "shared data not found";
+    if (!fs::exists(data / "skeletons")) SKELHEX_SKIP_WITHOUT("shared data not found");
     std::cout << std::left << std::setw(20) << "model"
               << " nodes before -> after, outside moved,"
               << " recentred, merges (refused), twigs, cleared, clearance, leaves, cycles, ms\n";
@@ -1024,7 +1025,7 @@ TEST(PrepareSkeleton, every_armadillo_node_outside_the_surface_is_moved_inside)
 {
     const auto skel = fs::path(SKELHEX_SHARED_DATA) / "skeletons/armadillo.skel";
     const auto obj = fs::path(SKELHEX_SHARED_DATA) / "surfaces/armadillo.obj";
-    if (!fs::exists(skel) || !fs::exists(obj)) GTEST_SKIP() << "shared data not found";
+    if (!fs::exists(skel) || !fs::exists(obj)) SKELHEX_SKIP_WITHOUT("shared data not found");
     const Skeleton input = check_skeleton(read_skeleton(skel).skeleton).skeleton;
     const SurfaceIndex surface(read_tri_mesh(obj).mesh);
     const std::vector<int> outside = nodes_outside(input, surface);
@@ -1049,7 +1050,7 @@ TEST(PrepareSkeleton, the_armadillo_clean_up_is_idempotent)
 {
     const auto skel = fs::path(SKELHEX_SHARED_DATA) / "skeletons/armadillo.skel";
     const auto obj = fs::path(SKELHEX_SHARED_DATA) / "surfaces/armadillo.obj";
-    if (!fs::exists(skel) || !fs::exists(obj)) GTEST_SKIP() << "shared data not found";
+    if (!fs::exists(skel) || !fs::exists(obj)) SKELHEX_SKIP_WITHOUT("shared data not found");
     const SurfaceIndex surface(read_tri_mesh(obj).mesh);
     const PrepareSkeletonOptions no_resampling{.resample = false};
     const PreparedSkeleton once =

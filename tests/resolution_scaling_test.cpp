@@ -20,7 +20,7 @@ TEST(ResolutionScaling, cone_is_meshed_with_fewer_hexes_and_stays_valid)
 {
     const auto surface_path = test::shared_data("synthetic/cone.obj");
     const auto skeleton_path = test::shared_data("synthetic/cone.skel");
-    if (!surface_path || !skeleton_path) GTEST_SKIP() << "../shared/data/synthetic/cone.* not found";
+    if (!surface_path || !skeleton_path) SKELHEX_SKIP_WITHOUT("../shared/data/synthetic/cone.* not found");
     const TriMesh surface = repair_surface(read_tri_mesh(*surface_path).mesh).mesh;
     const Skeleton skeleton = read_skeleton(*skeleton_path).skeleton;
 

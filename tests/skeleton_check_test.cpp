@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "fixtures.h"
 #include "skelhex/core/error.h"
 #include "skelhex/io/skeleton_io.h"
 #include "skelhex/mesh/surface_index.h"
@@ -150,7 +151,7 @@ TEST(SkeletonCheck, rejects_a_radius_list_of_the_wrong_length)
 TEST(SkeletonCheck, accepts_every_shared_skeleton)
 {
     const fs::path data = SKELHEX_SHARED_DATA;
-    if (!fs::exists(data / "skeletons")) GTEST_SKIP() << "shared data not found: " << data;
+    if (!fs::exists(data / "skeletons")) SKELHEX_SKIP_WITHOUT("shared data not found: " << data);
     // Files without radii: every node counts as missing.
     const std::map<std::string, int> missing = {
         {"starlab_dragon.cg", 204}, {"cgogn_stickwoman.cg", 18}, {"cgogn_moebius.cg", 20}};

@@ -97,7 +97,7 @@ std::optional<fs::path> shared(const std::string& relative)
 
 #define SKIP_WITHOUT_SHARED_DATA(var, relative)           \
     const std::optional<fs::path> var = shared(relative); \
-    if (!var) GTEST_SKIP() << "shared data not found: " << SKELHEX_SHARED_DATA "/" relative
+    if (!var) SKELHEX_SKIP_WITHOUT("shared data not found: " << SKELHEX_SHARED_DATA "/" relative)
 
 TEST(SkeletonIo, reads_every_paper_skeleton_with_the_readme_counts)
 {

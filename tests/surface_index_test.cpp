@@ -166,7 +166,7 @@ TEST(SurfaceIndex, skips_zero_area_triangles_and_rejects_empty_surfaces)
 TEST(SurfaceIndex, tells_inside_from_outside_on_the_repaired_dinosaur)
 {
     const std::string path = SKELHEX_SHARED_DATA "/surfaces/dinosaur.obj";
-    if (!std::filesystem::exists(path)) GTEST_SKIP() << "shared data not found: " << path;
+    if (!std::filesystem::exists(path)) SKELHEX_SKIP_WITHOUT("shared data not found: " << path);
     const TriMesh dinosaur = repair_surface(read_tri_mesh(path).mesh).mesh;
     const SurfaceIndex index(dinosaur);
     Vec3 lo = dinosaur.points[0];

@@ -276,7 +276,7 @@ const std::string shared_surfaces = SKELHEX_SHARED_DATA "/surfaces";
 TEST(SurfaceRepair, mends_the_dinosaur)
 {
     const std::string path = shared_surfaces + "/dinosaur.obj";
-    if (!fs::exists(path)) GTEST_SKIP() << "shared data not found: " << path;
+    if (!fs::exists(path)) SKELHEX_SKIP_WITHOUT("shared data not found: " << path);
     const RepairedSurface r = repair_surface(read_tri_mesh(path).mesh);
     EXPECT_EQ(r.defects.n_boundary_edges, 78);
     EXPECT_EQ(r.defects.n_nonmanifold_edges, 2);
@@ -293,7 +293,7 @@ TEST(SurfaceRepair, mends_the_dinosaur)
 TEST(SurfaceRepair, mends_the_non_manifold_edges_of_the_dinosaur_vhacd)
 {
     const std::string path = shared_surfaces + "/dinosaur_vhacd.off";
-    if (!fs::exists(path)) GTEST_SKIP() << "shared data not found: " << path;
+    if (!fs::exists(path)) SKELHEX_SKIP_WITHOUT("shared data not found: " << path);
     const TriMesh input = read_tri_mesh(path).mesh;
     const RepairedSurface r = repair_surface(input);
     EXPECT_EQ(r.defects.n_nonmanifold_edges, 2);
@@ -304,7 +304,7 @@ TEST(SurfaceRepair, mends_the_non_manifold_edges_of_the_dinosaur_vhacd)
 
 TEST(SurfaceRepair, leaves_the_clean_shared_surfaces_unchanged)
 {
-    if (!fs::exists(shared_surfaces)) GTEST_SKIP() << "shared data not found: " << shared_surfaces;
+    if (!fs::exists(shared_surfaces)) SKELHEX_SKIP_WITHOUT("shared data not found: " << shared_surfaces);
     std::vector<fs::path> paths;
     for (const char* dir : {"/surfaces", "/surfaces/derived", "/synthetic"}) {
         for (const auto& entry : fs::directory_iterator(SKELHEX_SHARED_DATA + std::string(dir))) {
@@ -362,7 +362,7 @@ TEST(SurfaceRepair, removes_the_zero_area_triangles_of_star6)
 {
     // star6.obj has three points at one place and four triangles squeezed between them.
     const std::string path = SKELHEX_SHARED_DATA "/synthetic/star6.obj";
-    if (!fs::exists(path)) GTEST_SKIP() << "shared data not found: " << path;
+    if (!fs::exists(path)) SKELHEX_SKIP_WITHOUT("shared data not found: " << path);
     const TriMesh input = read_tri_mesh(path).mesh;
     const RepairedSurface r = repair_surface(input);
     EXPECT_EQ(r.defects.n_degenerate_triangles, 4);

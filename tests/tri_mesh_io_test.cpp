@@ -442,7 +442,7 @@ TEST(TriMeshIo, refuses_to_write_indices_out_of_range)
 TEST(TriMeshIo, reads_the_shared_surfaces)
 {
     const std::string path = SKELHEX_SHARED_DATA "/surfaces/dinosaur.obj";
-    if (!fs::exists(path)) GTEST_SKIP() << "shared data not found: " << path;
+    if (!fs::exists(path)) SKELHEX_SKIP_WITHOUT("shared data not found: " << path);
     const TriMeshRead dinosaur = read_tri_mesh(path);
     EXPECT_EQ(dinosaur.mesh.points.size(), 23984u);
     EXPECT_EQ(dinosaur.mesh.triangles.size(), 47904u);

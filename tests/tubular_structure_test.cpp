@@ -342,7 +342,7 @@ void append_apart(HexMesh& all, const HexMesh& mesh, double spacing)
 
 TEST(TubularStructure, named_cases_pass_hexcheck_coarse_and_at_level_2)
 {
-    if (!test::hexcheck()) GTEST_SKIP() << "hexcheck not available";
+    if (!test::hexcheck()) SKELHEX_SKIP_WITHOUT("hexcheck not available");
     HexMesh all;
     for (const auto& [name, s] : fallback_cases()) {
         const TubularStructure coarse = build_tubular_structure(s);
@@ -526,7 +526,8 @@ TEST(TubularStructure, every_shared_skeleton_gives_a_valid_structure_of_blocks)
         ++n_models;
         n_junctions += coarse.stats.n_junctions;
     }
-    if (n_models == 0) GTEST_SKIP() << "shared data not found";
+    if (n_models == 0) SKELHEX_SKIP_WITHOUT("shared data not found");
+    EXPECT_EQ(n_models, static_cast<int>(models.size())) << "some shared models were not found";
     if (test::hexcheck()) {
         EXPECT_EQ(hexcheck_problems(all), "");
     }
