@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 # Copyright (c) 2026 the skelhex authors
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""End-to-end benchmark of `skelhex mesh` on every model of ../shared/data (issue 7, item 1).
+"""End-to-end benchmark of `skelhex mesh` on every model of ../shared/data.
 
 For each model it runs `skelhex mesh SURFACE [SKELETON] -o OUT.mesh --stats OUT.json`, takes the
 median wall time (total and per stage) and the peak RSS over the runs, measures the output with
@@ -68,7 +68,7 @@ PAPER_TABLE1 = {
 # (model, seconds) from Section 7 of the paper, see above.
 PAPER_TIME_ANCHORS = (("CACTUS", 1.5), ("WARRIOR", 60.0))
 
-# Targets of issue 7 (checked per model; see results.md for the time budget).
+# The project's targets (checked per model; see results.md for the time budget).
 TARGET_AVG_SJ = 0.85
 TARGET_MEAN_DIST_REL = 0.003      # 0.3 % of the surface's bbox diagonal
 TARGET_HAUSDORFF_REL = 0.03       # 3 %
@@ -667,7 +667,7 @@ def write_markdown(path: Path, res: dict) -> None:
              "are not comparable with the relative distances above.\n")
 
     # targets
-    L.append("## Targets (issue 7)\n")
+    L.append("## Targets\n")
     L.append(
         f"min SJ >= the paper's (Table 1; models of the paper only), avg SJ >= {TARGET_AVG_SJ}, "
         f"mean dist <= {TARGET_MEAN_DIST_REL * 100:.1f} %, Hausdorff <= "

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 # Copyright (c) 2026 the skelhex authors
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Element-size spread along the arcs of a skelhex mesh (issue 6).
+"""Element-size spread along the arcs of a skelhex mesh (resolution scaling).
 
 Reads a labelled stage mesh of `skelhex mesh --dump DIR` (DIR/5_smoothed.vtk: the smoothed
 mesh before pillowing, with the arc and slab of every hex) and prints, per arc with three

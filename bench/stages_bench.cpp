@@ -1,7 +1,7 @@
 // Copyright (c) 2026 the skelhex authors
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Cost of the heavy stages against the size of their input (issue 7 item 2), on shapes made
+// Cost of the heavy stages against the size of their input, on shapes made
 // here from formulas: tubular structure of stars with more and more arms, gridding and
 // projection at growing level, untangling of jittered grids, quality evaluation of grids.
 // Projection and quality run with 1 and with 2 threads. Every family reports its fitted

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 # Copyright (c) 2026 the skelhex authors
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""1 thread against 2 threads, per stage, of `skelhex mesh` on a few models of ../shared/data
-(issue 7, item 3). The runs of the two thread counts alternate, so that a change in the machine's
+"""1 thread against 2 threads, per stage, of `skelhex mesh` on a few models of ../shared/data.
+The runs of the two thread counts alternate, so that a change in the machine's
 load hits both; the table gives the median of each stage's seconds (from --stats) and the ratio.
 Also checks that the written meshes are byte-identical whatever the thread count."""
 

@@ -149,7 +149,7 @@ TEST(ContactSurface, is_deterministic)
     EXPECT_EQ(a.corners, b.corners);
 }
 
-// Measures the failure rate over seeded random junctions (DESIGN 4.3.2 reports about 0.05 %).
+// Measures the failure rate over seeded random junctions (below 1 %; docs/design.md).
 TEST(ContactSurface, random_junctions_of_4_to_16_arms_are_tiled_and_contained)
 {
     std::mt19937_64 random(4316);

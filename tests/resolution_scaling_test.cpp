@@ -1,7 +1,7 @@
 // Copyright (c) 2026 the skelhex authors
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Resolution scaling in the whole pipeline (issue 6 item 4), on the synthetic cone of
+// Resolution scaling in the whole pipeline, on the synthetic cone of
 // ../shared/data.
 #include <iostream>
 

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 the skelhex authors
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The output must not depend on the number of threads (issue 7 item 3): the parallel stages run
+// The output must not depend on the number of threads: the parallel stages run
 // with 1, 2 and 3 threads on the example of the README and give the same bits.
 #include <algorithm>
 #include <bit>

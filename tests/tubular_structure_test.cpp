@@ -290,7 +290,7 @@ TEST(TubularStructure, thousand_random_stars_are_valid)
     EXPECT_EQ(failures, 0) << "first: " << first;
 }
 
-// --- the contact-surface fallback (DESIGN 4.3), forced on every junction -------------------
+// --- the contact-surface fallback, forced on every junction ---------------------------------
 
 TubularStructureOptions forced_contact_surfaces()
 {

@@ -9,11 +9,11 @@
 
 namespace skelhex {
 
-/// The branching block of one skeleton junction (../shared/DESIGN.md decision 1): a cube,
+/// The branching block of one skeleton junction (docs/design.md, "Junction blocks"): a cube,
 /// refined to a x b x c hexes when it needs more boundary quads, oriented to fit the arc
 /// directions (Procrustes over assignments), every arc on its own boundary quad (Hungarian
 /// assignment on 1 - cos), and the boundary relaxed on the junction sphere until every arc
-/// direction passes through its quad (containment relaxation, DESIGN section 4.3.2 step 7).
+/// direction passes through its quad (containment relaxation, as for the contact surface).
 struct JunctionBlockOptions {
     double margin = 0.15;          ///< wanted containment det(u_k, u_k+1, s) of every quad side
     double max_angle_deg = 50;     ///< refine the block when an arc is farther from its quad

@@ -61,7 +61,7 @@ struct ArcEnds {
     bool end_is_cone = false;
 };
 
-// A junction built on its contact surface (DESIGN 4.3.1): the arcs' cones meet at its centre.
+// A junction built on its contact surface (docs/design.md): the arcs' cones meet at its centre.
 struct ContactJunction {
     int node;
     double radius;  // of the sphere holding the contact vertices

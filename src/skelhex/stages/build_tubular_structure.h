@@ -16,9 +16,9 @@ namespace skelhex {
 /// Conforming by construction: every arc meets one block quad at each junction end.
 ///
 /// A junction whose block cannot contain every arc direction falls back to the centre-coned
-/// contact surface (../shared/DESIGN.md section 4.3): four hexes per arc coned to the junction
-/// centre, which meet tubes of 2 x 2 section. The whole structure is then returned refined once
-/// (level 1), and the tubes glued to the fallback junction's cones.
+/// contact surface (docs/design.md): four hexes per arc coned to the junction centre, which meet
+/// tubes of 2 x 2 section. The whole structure is then returned refined once (level 1), and the
+/// tubes glued to the fallback junction's cones.
 struct TubularStructureOptions {
     double section_scale = 0.8;  ///< tube section corners at this fraction of the node radius
     double block_scale = 0.8;    ///< block boundary on the sphere of this fraction of the radius

@@ -443,11 +443,11 @@ std::optional<Layout> dual(const SphereMap& map)
     return layout;
 }
 
-// DESIGN section 4.3.2 steps 2-6 with one tie-breaking seed. The hull faces facing the origin
-// (all directions in an open hemisphere) are merged into one back face only when asked: their
-// own outward normals are the exact spherical Voronoi vertices and contain as well, and the two
-// variants fail on different junctions (random sets: 0.5 % with the merge, 0.17 % without,
-// 0.06 % alternating).
+// Hull, valence 4 and dual (docs/design.md, contact surface steps 2-4) with one tie-breaking seed.
+// The hull faces facing the origin (all directions in an open hemisphere) are merged into one back
+// face only when asked: their own outward normals are the exact spherical Voronoi vertices and
+// contain as well, and the two variants fail on different junctions (random sets: 0.5 % with the
+// merge, 0.17 % without, 0.06 % alternating).
 std::optional<Layout> hull_dual(const std::vector<Vec3>& dirs, std::mt19937_64& random, double jitter, bool merge_back_faces)
 {
     std::normal_distribution<double> gauss;

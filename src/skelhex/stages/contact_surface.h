@@ -10,10 +10,10 @@
 
 namespace skelhex {
 
-/// The centre-coned contact surface of a junction (../shared/DESIGN.md section 4.3.2): a quad
+/// The centre-coned contact surface of a junction (docs/design.md, "The contact surface"): a quad
 /// mesh on the unit sphere with exactly one quad per arc direction, the quad containing its
-/// direction. Built as the dual of the convex hull of the directions after every hull vertex
-/// has been brought to degree 4, then relaxed on the sphere until every quad contains its arc.
+/// direction. Built as the dual of the convex hull of the directions after every hull vertex has
+/// been brought to degree 4, then relaxed on the sphere until every quad contains its arc.
 struct ContactSurfaceOptions {
     double margin = 0.15;        ///< wanted containment det(c_j, c_j+1, s) of every quad side
     int max_iterations = 2000;   ///< of the containment relaxation

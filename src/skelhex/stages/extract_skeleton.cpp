@@ -796,7 +796,7 @@ ExtractedSkeleton extract_checked(const CheckedSurface& checked,
             SMS::Count_stop_predicate<SurfaceMesh> stop(n_faces * 3 / 2);
             // Shortest edge first, collapsed to its midpoint: 3.5 times faster than CGAL's
             // default (Lindstrom-Turk) on torus.obj (0.15 against 0.54 s) and as good a
-            // start for the flow, which remeshes as it contracts (bench/README, session 15).
+            // start for the flow, which remeshes as it contracts (bench/README.md, design notes).
             SMS::edge_collapse(mesh, stop,
                                CGAL::parameters::get_cost(SMS::Edge_length_cost<SurfaceMesh>())
                                    .get_placement(SMS::Midpoint_placement<SurfaceMesh>()));

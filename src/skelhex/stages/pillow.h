@@ -8,9 +8,9 @@
 
 namespace skelhex {
 
-/// Pillowing (padding), paper Sec. 6 and ../shared/DESIGN.md section 7: one layer of hexes over
-/// the whole boundary, so that no hex keeps more than one face on the surface. The boundary
-/// points stay where they are (on the surface); the old boundary points move inward.
+/// Pillowing (padding), paper Sec. 6 and docs/pipeline.md: one layer of hexes over the whole
+/// boundary, so that no hex keeps more than one face on the surface. The boundary points stay where
+/// they are (on the surface); the old boundary points move inward.
 struct PillowOptions {
     double thickness = 0.4;  ///< inward move, as a fraction of the mean incident boundary edge length
 };

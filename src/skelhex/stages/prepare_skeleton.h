@@ -11,12 +11,12 @@ namespace skelhex {
 
 class SurfaceIndex;
 
-/// Turns a user's (or an extracted) curve-skeleton into one the tubular structure can be built
-/// on: radii estimated where missing, nodes outside the surface moved inside, clean-up of
-/// junctions and twigs (../shared/DESIGN.md section 3), then the paper's resampling (Sec. 4).
-/// Steps, in order: radii (distance to the surface), move_nodes_inside, merge_close_junctions
-/// and remove_twigs to a common fixed point, clear_crowded_samples, resample_skeleton, new
-/// samples moved inside, enforce_junction_clearance (stages/clean_skeleton.h and friends).
+/// Turns a user's (or an extracted) curve-skeleton into one the tubular structure can be built on:
+/// radii estimated where missing, nodes outside the surface moved inside, clean-up of junctions and
+/// twigs (docs/design.md, "Skeleton clean-up"), then the paper's resampling (Sec. 4). Steps, in
+/// order: radii (distance to the surface), move_nodes_inside, merge_close_junctions and
+/// remove_twigs to a common fixed point, clear_crowded_samples, resample_skeleton, new samples
+/// moved inside, enforce_junction_clearance (stages/clean_skeleton.h and friends).
 struct PrepareSkeletonOptions {
     bool recompute_radii = false;  ///< estimate every radius, ignoring those of the file
     double recentre_factor = 0.5;  ///< inside nodes this off-centre are re-centred (0: never);

@@ -11,15 +11,14 @@ namespace skelhex {
 
 class SurfaceIndex;
 
-/// Maps the boundary of the hex mesh onto the input surface (paper Sec. 6, ../shared/DESIGN.md
-/// section 6): a ray from the skeleton point each boundary point was built from, through the
-/// point, to the first surface hit (closest point when the ray misses or goes much farther than
-/// its neighbours' rays), then tangential relaxation on the surface, and bidirectional matching:
-/// every surface triangle (or, on a surface much finer than the boundary, every cell of
-/// triangles) pulls the corners of its closest boundary quad, the harder the farther it is, so
-/// that quads cover thin tips and follow concavities instead of bridging them.
-/// Last, the quads the matching folded over small features get more relaxation around them.
-/// Interior points do not move.
+/// Maps the boundary of the hex mesh onto the input surface (paper Sec. 6; docs/pipeline.md,
+/// "Projection"): a ray from the skeleton point each boundary point was built from, through the
+/// point, to the first surface hit (closest point when the ray misses or goes much farther than its
+/// neighbours' rays), then tangential relaxation on the surface, and bidirectional matching: every
+/// surface triangle (or, on a surface much finer than the boundary, every cell of triangles) pulls
+/// the corners of its closest boundary quad, the harder the farther it is, so that quads cover thin
+/// tips and follow concavities instead of bridging them. Last, the quads the matching folded over
+/// small features get more relaxation around them. Interior points do not move.
 struct ProjectionOptions {
     double ray_outlier_factor = 2;  ///< reject a hit farther than this times its neighbours' median
     int relax_iterations = 10;  ///< rounds of tangential relaxation

@@ -16,12 +16,12 @@ struct LevelConstraint {
 };
 
 /// The least levels (number of 2 x 2 x 2 splits) of n_variables elements that satisfy every
-/// constraint and level[i] >= lower_bounds[i] (0 when lower_bounds is empty). All constraints
-/// are differences, so every connected set of elements has one free constant and the
-/// component-wise least solution exists; it is found exactly by a weighted union-find
-/// (../shared/DESIGN.md section 5.1), in O(m alpha(n)), and minimises any level sum.
-/// Throws InputError naming the cycle when the offsets around a cycle of constraints do not
-/// sum to zero (a cone on a loop), or when an index is out of range.
+/// constraint and level[i] >= lower_bounds[i] (0 when lower_bounds is empty). All constraints are
+/// differences, so every connected set of elements has one free constant and the component-wise
+/// least solution exists; it is found exactly by a weighted union-find (docs/design.md, "Split
+/// levels"), in O(m alpha(n)), and minimises any level sum. Throws InputError naming the cycle when
+/// the offsets around a cycle of constraints do not sum to zero (a cone on a loop), or when an
+/// index is out of range.
 std::vector<int> solve_split_levels(int n_variables,
                                     const std::vector<LevelConstraint>& constraints,
                                     const std::vector<int>& lower_bounds = {});

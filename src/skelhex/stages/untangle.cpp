@@ -33,7 +33,7 @@ namespace {
 /// ε once the mesh is valid: the energy is then a pure barrier-shape energy.
 constexpr double tiny_epsilon = 1e-10;
 
-/// Relative energy change under which an outer iteration counts as converged (DESIGN §8.2).
+/// Relative energy change under which an outer iteration counts as converged (docs/design.md).
 constexpr double energy_converged_rel = 1e-5;
 
 /// How many rings of hexes around those that still need work (inverted hexes, released points)
@@ -78,16 +78,17 @@ inline double inverse_cube_root_guess(double x)
     return y;
 }
 
-/// χ(D, ε) of DESIGN §8.2, without cancellation for D <= 0; `root` = sqrt(ε² + D²).
+/// The regulariser χ(D, ε) of the energy (docs/design.md), without cancellation for D <= 0;
+/// `root` = sqrt(ε² + D²).
 inline double chi(double d, double eps2, double root)
 {
     return d > 0 ? 0.5 * (d + root) : eps2 / (2 * (root - d));
 }
 
-/// Energy E_c of DESIGN §8.2 summed over the first n (<= 9) frames of a hex, e[c] holding the
-/// normalised edge vectors (the columns of J) of frame c. With with_gradient, e[c][i] is replaced
-/// by dE_c/de_i. The work is done in phases over all frames so that the long dependency chains
-/// of the frames (square root, division, cube root) overlap. `inv_eps2` = 1 / ε².
+/// The energy E_c of a frame (docs/design.md) summed over the first n (<= 9) frames of a hex, e[c]
+/// holding the normalised edge vectors (the columns of J) of frame c. With with_gradient, e[c][i]
+/// is replaced by dE_c/de_i. The work is done in phases over all frames so that the long dependency
+/// chains of the frames (square root, division, cube root) overlap. `inv_eps2` = 1 / ε².
 template <bool with_gradient>
 [[gnu::always_inline]] inline double frames_energy(
     Vec3 (&e)[9][3], int n, double eps2, double inv_eps2, double theta, double& min_det)
@@ -479,10 +480,10 @@ bool not_worse(const UntangleStats& a, const UntangleStats& b)
                      SjSummary{b.n_inverted_after, b.min_sj_after, b.mean_sj_after});
 }
 
-/// The local max-min scaled Jacobian update of DESIGN §8.2 (polish). Points flagged in
-/// is_sliding move on a surface: every trial position goes through `project`, which must be
-/// safe to call from several threads at once, and no move of one whose hexes are valid may
-/// leave the surface less covered than `coverage` allows.
+/// The local max-min scaled Jacobian update (polish). Points flagged in is_sliding move on a
+/// surface: every trial position goes through `project`, which must be safe to call from several
+/// threads at once, and no move of one whose hexes are valid may leave the surface less covered
+/// than `coverage` allows.
 class Polisher {
 public:
     Polisher(const std::vector<std::array<int, 8>>& hexes,
@@ -1032,7 +1033,7 @@ UntangleResult Untangler::run()
         objective.gather(x);
         double min_det;
 
-        // Untangling: the ε schedule of DESIGN §8.2. A mesh with no locked and no attracted
+        // Untangling: the ε schedule of docs/design.md. A mesh with no locked and no attracted
         // point has no scale but the volume term's, and at ε = 1 collapsing it to a point costs
         // less than a cube (2θ/ε per frame against 3 - θ): start it at a smaller ε.
         const bool is_anchored = free_points_.size() < n_points || has_surface;

@@ -10,7 +10,7 @@
 
 namespace skelhex {
 
-/// Step F (DESIGN §8, decision 5; replaces the paper's edge-cone rectification): moves the free
+/// The untangler (docs/design.md; replaces the paper's edge-cone rectification): moves the free
 /// points of a hex mesh until every hex has a positive scaled Jacobian, by minimising the
 /// foldover-free regularised Winslow-type energy of Garanzha et al. 2021 on the 8 corner frames
 /// (and the centre frame) of every hex with L-BFGS under a decreasing regulariser ε; then smooths
@@ -22,7 +22,7 @@ struct UntangleSurfacePoint {
     Vec3 normal = Vec3::Zero();  ///< any length (normalised here); zero: use the query direction
 };
 
-/// Boundary attraction (DESIGN §8.2, option b): the points flagged `on_surface` (and not locked)
+/// Boundary attraction (docs/design.md): the points flagged `on_surface` (and not locked)
 /// move freely but are pulled to a surface S by
 /// `w Σ ((x − π)·n)² / h² + w_t Σ |x − π|² / h²`, where π and n are the closest point and normal
 /// that `closest_on_surface(x)` returns, refreshed once per outer iteration, and h is the target
@@ -113,8 +113,8 @@ struct UntangleResult {
 /// move, e.g. the projected and pillowed boundary).
 /// \param is_locked one per point.
 /// \param target_size one per point, > 0: the reference edge length h_c of every corner frame
-/// whose origin is that point, so that grading survives (DESIGN §8.2); the centre frame uses the
-/// mean over the hex.
+/// whose origin is that point, so that grading survives (docs/design.md); the centre frame uses
+/// the mean over the hex.
 UntangleResult untangle(const HexMesh& mesh,
                         const std::vector<bool>& is_locked,
                         const std::vector<double>& target_size,
@@ -132,7 +132,7 @@ UntangleResult untangle(const HexMesh& mesh,
 
 namespace detail {
 
-/// The untangling energy of DESIGN §8.2 over all frames of all hexes (no surface term), its
+/// The untangling energy (docs/design.md) over all frames of all hexes (no surface term), its
 /// gradient with respect to every point coordinate (x0, y0, z0, x1, ...) and the smallest
 /// normalised frame determinant. Exposed for the finite-difference test.
 struct UntangleEnergy {
