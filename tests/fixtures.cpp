@@ -114,6 +114,66 @@ TriMesh subdivided_on_unit_sphere(TriMesh mesh, int levels)
     return mesh;
 }
 
+Example revolved(const std::function<double(double)>& radius, double length, int n_around)
+{
+    // Rings (z, radius) from the tip of one half-sphere to the tip of the other; the tips are points.
+    std::vector<std::pair<double, double>> rings;
+    const int n_cap = 16;
+    const double r0 = radius(0), r1 = radius(length);
+    for (int k = 1; k < n_cap; ++k) {
+        const double phi = 0.5 * std::numbers::pi * k / n_cap;
+        rings.push_back({-r0 * std::cos(phi), r0 * std::sin(phi)});
+    }
+    const int n_along = static_cast<int>(std::ceil(length / 0.02));
+    for (int i = 0; i <= n_along; ++i) rings.push_back({length * i / n_along, radius(length * i / n_along)});
+    for (int k = n_cap - 1; k > 0; --k) {
+        const double phi = 0.5 * std::numbers::pi * k / n_cap;
+        rings.push_back({length + r1 * std::cos(phi), r1 * std::sin(phi)});
+    }
+    Example shape;
+    TriMesh& m = shape.surface;
+    m.points.push_back({0, 0, -r0});
+    for (const auto& [z, r] : rings) {
+        for (int j = 0; j < n_around; ++j) {
+            const double theta = 2 * std::numbers::pi * j / n_around;
+            m.points.push_back({r * std::cos(theta), r * std::sin(theta), z});
+        }
+    }
+    m.points.push_back({0, 0, length + r1});
+    const int n_rings = static_cast<int>(rings.size()), last = static_cast<int>(m.points.size()) - 1;
+    auto id = [&](int ring, int j) { return 1 + ring * n_around + j % n_around; };
+    for (int j = 0; j < n_around; ++j) {
+        m.triangles.push_back({0, id(0, j + 1), id(0, j)});
+        m.triangles.push_back({last, id(n_rings - 1, j), id(n_rings - 1, j + 1)});
+        for (int i = 0; i + 1 < n_rings; ++i) {
+            m.triangles.push_back({id(i, j), id(i, j + 1), id(i + 1, j + 1)});
+            m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i + 1, j)});
+        }
+    }
+    const int n_nodes = static_cast<int>(std::ceil(length / 0.1)) + 1;
+    for (int i = 0; i < n_nodes; ++i) {
+        const double z = length * i / (n_nodes - 1);
+        shape.skeleton.points.push_back({0, 0, z});
+        shape.skeleton.radii.push_back(radius(z));
+        if (i > 0) shape.skeleton.edges.push_back({i - 1, i});
+    }
+    return shape;
+}
+
+Example head_on_neck(double regrowth)
+{
+    const double base = 1, neck = 0.45, head = neck * std::sqrt(regrowth);
+    auto blend = [](double from, double to, double t) {
+        t = std::clamp(t, 0.0, 1.0);
+        return from + (to - from) * t * t * (3 - 2 * t);
+    };
+    auto radius = [=](double z) {
+        if (z < 3.0) return blend(base, neck, (z - 2.5) / 0.5);
+        return blend(neck, head, (z - 5.0) / 0.4);
+    };
+    return revolved(radius, 5.4 + 2 * std::max(head, 0.5));
+}
+
 TriMesh octahedron_sphere(int levels)
 {
     TriMesh m;

@@ -31,6 +31,16 @@ struct Example {
 };
 Example bent_tube();
 
+/// A solid of revolution about the z axis: radius(z) for z in [0, length], closed by two
+/// half-spheres, as a surface of `n_around` points a ring and rings 0.02 apart; its skeleton is
+/// the axis, nodes 0.1 apart with radius(z).
+Example revolved(const std::function<double(double)>& radius, double length, int n_around = 64);
+
+/// A limb that ends in a head: radius 1 to z = 2.5, tapering to a neck of radius 0.45 (a cone:
+/// the section's area drops by 4.9), the neck to z = 5, then widening to a head whose section is
+/// `regrowth` times the neck's, as long as two head radii (but at least 1).
+Example head_on_neck(double regrowth);
+
 /// nx * ny * nz unit cubes.
 HexMesh hex_grid(int nx, int ny, int nz);
 

@@ -45,7 +45,10 @@ struct PipelineOptions {
     /// A mesh from an extracted skeleton whose boundary lies farther from the surface than this
     /// fraction of its diagonal (the largest distance over the vertices of both) is made again
     /// from the skeleton extracted with `extraction_retry_smoothing` rounds of path smoothing;
-    /// the better is kept: fewer inverted hexes, then nearer. 0 turns it off.
+    /// the better is kept: fewer inverted hexes, then nearer. 0 turns it off. The value is the
+    /// Hausdorff distance the project aims at (README, results): the retry costs a second
+    /// meshing and is paid only by a mesh that misses that aim, not tuned to a model (of the
+    /// shared models' extractions, only DINOPET's first mesh, 6.7 % off, misses it).
     double extraction_retry_distance = 0.03;
     int extraction_retry_smoothing = 2;
     /// The final report's distance to the surface. 20 000 random samples a side, besides every

@@ -30,10 +30,15 @@ struct ConeDetectionOptions {
     /// Slabs between two cones of a branch at least: closer ones would measure the same taper
     /// (their node windows s - 1 .. s + 2 overlap) and scale it twice.
     int min_separation = 3;
-    /// No cone where the limb widens again beyond it to more than this times its thin section
-    /// (a head on a neck): coarse sections would bridge the shape the limb ends in. On the
-    /// shared models the candidates have 1.0 to 2.3, and DINOPET's neck 3.0: its coarse head
-    /// came out 3.7 % of the bbox diagonal off the surface.
+    /// No cone where the limb widens again beyond it to more than this times its thin section,
+    /// in area (a head on a neck): the coarse sections would have to span the head, whose cells
+    /// are then sqrt(max_regrowth) times as long as at the neck, and they bridge the shape the
+    /// limb ends in. The bound trades hexes for distance; no geometric argument fixes it. It
+    /// lies between the regrowth of the shared models' limbs (1.0 to 2.3) and DINOPET's head on
+    /// its neck (3.0, whose coarse head came out 3.7 % of the diagonal off the surface). On
+    /// generated heads on necks (ResolutionScaling tests) the cone's cost grows smoothly: the
+    /// Hausdorff distance is 1.5 % with it at 1.5 and 1.7 % at 2.25, and at 6, 2.2 % with it
+    /// against 1.3 % without (about 1.1 % without at 1.5 and 2.5).
     double max_regrowth = 2.5;
 };
 
