@@ -1,17 +1,30 @@
 cmake_minimum_required(VERSION 3.21)
 project(skelhex VERSION 0.1.0 LANGUAGES CXX)
 
+# Only the library is built by default when skelhex is added to another project.
+option(SKELHEX_BUILD_CLI "Build the skelhex command line" ${PROJECT_IS_TOP_LEVEL})
 option(SKELHEX_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
 option(SKELHEX_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" OFF)
 option(SKELHEX_BUILD_EXAMPLES "Build the program that generates examples/" ${PROJECT_IS_TOP_LEVEL})
 option(SKELHEX_WERROR "Treat warnings as errors" OFF)
 option(SKELHEX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The module cannot be loaded into an interpreter that is not sanitized itself.
+if(PROJECT_IS_TOP_LEVEL AND NOT SKELHEX_SANITIZE)
+  set(python_default ON)
+else()
+  set(python_default OFF)
+endif()
+option(SKELHEX_BUILD_PYTHON "Build the Python module when pybind11 is found" ${python_default})
+if(SKELHEX_BUILD_TESTS AND NOT SKELHEX_BUILD_CLI)
+  message(FATAL_ERROR "SKELHEX_BUILD_TESTS needs SKELHEX_BUILD_CLI: the tests run the command line")
+endif()
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+include(GNUInstallDirs)
 include(cmake/warnings.cmake)
 
 if(SKELHEX_SANITIZE)
@@ -21,12 +34,18 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL 5.5 REQUIRED)
-find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(TBB REQUIRED)
 
 add_subdirectory(src)
-add_subdirectory(app)
+if(SKELHEX_BUILD_CLI)
+  find_package(CLI11 CONFIG REQUIRED)
+  add_subdirectory(app)
+endif()
+if(SKELHEX_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+include(cmake/install.cmake)
 
 if(SKELHEX_BUILD_EXAMPLES)
   add_subdirectory(examples)

@@ -2,7 +2,8 @@
 # Runs the whole test suite: installs the dependencies, builds in Release with warnings as
 # errors and runs every test, then builds again with AddressSanitizer + UBSan and runs the tests
 # again (all but the end-to-end models, and those of them labelled sanitized: real models meshed
-# end to end under the sanitizers).
+# end to end under the sanitizers; the Python module, label python, is not built there: an
+# interpreter that is not sanitized cannot load a sanitized module).
 # With the environment variable CI set, a missing checker, Python module or data folder fails
 # the tests that need it instead of skipping them.
 set -euo pipefail
@@ -17,5 +18,5 @@ ctest --test-dir build --output-on-failure -j "$jobs"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKELHEX_SANITIZE=ON -DSKELHEX_WERROR=ON
 cmake --build build-asan -j "$jobs"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE models
+ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE 'models|python'
 ctest --test-dir build-asan --output-on-failure -j "$jobs" -L sanitized

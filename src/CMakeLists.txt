@@ -42,7 +42,10 @@ add_library(skelhex
   skelhex/stages/untangle.cpp
 )
 add_library(skelhex::skelhex ALIAS skelhex)
-target_include_directories(skelhex PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(skelhex PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Position-independent, so that the Python module (a shared object) can link it.
+set_target_properties(skelhex PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_features(skelhex PUBLIC cxx_std_20)
 target_link_libraries(skelhex PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json TBB::tbb)
 target_compile_definitions(skelhex PRIVATE SKELHEX_VERSION="${PROJECT_VERSION}")

@@ -83,3 +83,31 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS model_gates.tsv)
 # The README's table of guarantees is generated from the gates: the two must agree.
 add_test(NAME readme.model_gates_match
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/model_gates.py --check-readme ${PROJECT_SOURCE_DIR}/README.md)
+
+# The Python module (tests/python), with pytest. Label python: a module loaded into an
+# interpreter that is not sanitized cannot run under the sanitizers.
+if(TARGET skelhex_python)
+  add_test(NAME python.module
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+            SKELHEX_CLI=$<TARGET_FILE:skelhex_cli> SKELHEX_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+            ${SKELHEX_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.module PROPERTIES LABELS python TIMEOUT 600)
+endif()
+
+# cmake --install into a fresh prefix, then a project outside the tree that finds it with
+# find_package(skelhex CONFIG) builds and runs the README's library example (tests/consumer);
+# the installed command line runs, and so does the installed Python module when it is built.
+if(TARGET skelhex_python)
+  set(installed_python ${SKELHEX_PYTHON_EXECUTABLE} ${SKELHEX_PYTHON_INSTALL_DIR})
+endif()
+add_test(NAME install.find_package_consumer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${CMAKE_COMMAND} ${CMAKE_GENERATOR}
+          ${CMAKE_CXX_COMPILER} "${CMAKE_BUILD_TYPE}" $<IF:$<BOOL:${SKELHEX_SANITIZE}>,sanitize,plain>
+          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+          ${installed_python})
+set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)
+
+# The README's library example is the consumer's source, so that it compiles as written.
+add_test(NAME readme.library_example_compiles
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_example.py ${PROJECT_SOURCE_DIR}/README.md
+          ${CMAKE_CURRENT_SOURCE_DIR}/consumer/main.cpp)
