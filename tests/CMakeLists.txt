@@ -87,11 +87,19 @@ add_test(NAME readme.model_gates_match
 # The Python module (tests/python), with pytest. Label python: a module loaded into an
 # interpreter that is not sanitized cannot run under the sanitizers.
 if(TARGET skelhex_python)
-  add_test(NAME python.module
-    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
-            SKELHEX_CLI=$<TARGET_FILE:skelhex_cli> SKELHEX_SOURCE_DIR=${PROJECT_SOURCE_DIR}
-            ${SKELHEX_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python.module PROPERTIES LABELS python TIMEOUT 600)
+  execute_process(COMMAND ${SKELHEX_PYTHON_EXECUTABLE} -c "import numpy, pytest" RESULT_VARIABLE no_pytest
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(no_pytest AND DEFINED ENV{CI})
+    message(FATAL_ERROR "${SKELHEX_PYTHON_EXECUTABLE} has no numpy or pytest (scripts/install-deps.sh installs them)")
+  elseif(no_pytest)
+    add_test(NAME python.module COMMAND sh -c "echo '${SKELHEX_PYTHON_EXECUTABLE} has no numpy or pytest: skipped'; exit 77")
+  else()
+    add_test(NAME python.module
+      COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+              SKELHEX_CLI=$<TARGET_FILE:skelhex_cli> SKELHEX_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+              ${SKELHEX_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  endif()
+  set_tests_properties(python.module PROPERTIES LABELS python TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
 
 # cmake --install into a fresh prefix, then a project outside the tree that finds it with
