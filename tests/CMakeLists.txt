@@ -95,7 +95,7 @@ if(TARGET skelhex_python)
     add_test(NAME python.module COMMAND sh -c "echo '${SKELHEX_PYTHON_EXECUTABLE} has no numpy or pytest: skipped'; exit 77")
   else()
     add_test(NAME python.module
-      COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+      COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python PYTHONDONTWRITEBYTECODE=1
               SKELHEX_CLI=$<TARGET_FILE:skelhex_cli> SKELHEX_SOURCE_DIR=${PROJECT_SOURCE_DIR}
               ${SKELHEX_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   endif()
