@@ -2,7 +2,43 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli_options.h"
 
+#include <cmath>
+#include <limits>
+#include <locale>
+#include <sstream>
+
 namespace skelhex::cli {
+
+std::optional<DistanceLimit> parse_distance_limit(const std::string& text)
+{
+    DistanceLimit limit;
+    std::string number = text;
+    if (!number.empty() && number.back() == '%') {
+        limit.is_relative = true;
+        number.pop_back();
+    }
+    std::istringstream in(number);
+    in.imbue(std::locale::classic());
+    if (!(in >> limit.value) || !(in >> std::ws).eof()) return std::nullopt;
+    if (!std::isfinite(limit.value) || limit.value < 0) return std::nullopt;
+    return limit;
+}
+
+namespace {
+
+// CLI11's own PositiveNumber and NonNegativeNumber print the largest double in full.
+CLI::Range count_range(int lowest) { return CLI::Range(lowest, std::numeric_limits<int>::max()); }
+
+const CLI::Validator distance_limit(
+    [](std::string& text) {
+        return parse_distance_limit(text)
+                   ? std::string()
+                   : "'" + text + "' is not a distance: give a number >= 0, or a percentage of the "
+                                  "bounding-box diagonal such as 5%";
+    },
+    "DISTANCE[%]");
+
+}  // namespace
 
 void declare_options(CLI::App& app, CommandLine& line)
 {
@@ -12,13 +48,12 @@ void declare_options(CLI::App& app, CommandLine& line)
     app.add_flag("-q,--quiet", line.quiet, "Print errors only");
     app.add_flag("-v,--verbose", line.verbose, "Print details of every stage");
     app.require_subcommand(1);
+    app.fallthrough();  // -q and -v after the subcommand too
 
     CLI::App* mesh = app.add_subcommand("mesh", "Mesh a surface with hexahedra (skeleton optional: extracted when absent)");
     mesh->add_option("SURFACE", line.mesh.surface, "Closed triangle surface (.obj, .off, .ply, .stl)")
-        ->required()
-        ->check(CLI::ExistingFile);
-    mesh->add_option("SKELETON", line.mesh.skeleton, "Curve-skeleton (.skel, .cg, .cgr, polyline .obj)")
-        ->check(CLI::ExistingFile);
+        ->required();
+    mesh->add_option("SKELETON", line.mesh.skeleton, "Curve-skeleton (.skel, .cg, .cgr, polyline .obj)");
     mesh->add_option("-o,--output", line.mesh.output, "Hex mesh to write (.mesh, .vtk, .vtu, .msh)")->required();
     mesh->add_option("-l,--level", line.mesh.level, "Uniform 2x2x2 splits of the coarse structure")
         ->check(CLI::Range(0, 5))
@@ -29,45 +64,49 @@ void declare_options(CLI::App& app, CommandLine& line)
     mesh->add_flag("--recompute-radii", line.mesh.recompute_radii, "Estimate every skeleton radius from the surface");
     mesh->add_option("--stats", line.mesh.stats, "Write counts, quality and time per stage as JSON");
     mesh->add_option("--dump", line.mesh.dump, "Write every intermediate (skeletons, structures, meshes) to this folder");
-    mesh->add_option("--min-sj", line.mesh.min_sj, "Exit with code 4 when some hex has scaled Jacobian <= this value (default 0)");
+    mesh->add_option("--min-sj", line.mesh.min_sj, "Exit with code 4 when some hex has scaled Jacobian <= this value (default 0)")
+        ->check(CLI::Range(-1.0, 1.0));
+    mesh->add_option("--max-distance", line.mesh.max_distance,
+                     "Exit with code 4 when the Hausdorff distance to the surface is above this: absolute, or relative to the bounding-box diagonal with %")
+        ->check(distance_limit)
+        ->capture_default_str();
+    mesh->add_option("--max-hexes", line.mesh.max_hexes,
+                     "Stop with code 2 when gridding gives more hexes than this")
+        ->check(CLI::Range(std::int64_t{1}, std::numeric_limits<std::int64_t>::max()))
+        ->capture_default_str();
     mesh->add_option("--samples", line.mesh.n_samples, "Surface samples per side for the reported distance")
-        ->check(CLI::PositiveNumber)
+        ->check(count_range(1))
         ->capture_default_str();
     mesh->add_option("--threads", line.mesh.threads, "Threads of the parallel loops (default 0: one per core); the mesh does not depend on it")
-        ->check(CLI::NonNegativeNumber);
+        ->check(count_range(0));
     line.mesh_app = mesh;
 
     CLI::App* skeleton = app.add_subcommand("skeleton", "Write the cleaned and resampled (or extracted) skeleton");
-    skeleton->add_option("SURFACE", line.skeleton.surface, "Closed triangle surface")->required()->check(CLI::ExistingFile);
-    skeleton->add_option("SKELETON", line.skeleton.skeleton, "Curve-skeleton; extracted from the surface when absent")
-        ->check(CLI::ExistingFile);
+    skeleton->add_option("SURFACE", line.skeleton.surface, "Closed triangle surface")->required();
+    skeleton->add_option("SKELETON", line.skeleton.skeleton, "Curve-skeleton; extracted from the surface when absent");
     skeleton->add_option("-o,--output", line.skeleton.output, "Skeleton to write (.skel or polyline .obj)")->required();
     skeleton->add_flag("--recompute-radii", line.skeleton.recompute_radii, "Estimate every radius from the surface");
     skeleton->add_flag("--no-resample", line.skeleton.no_resample, "Keep the cleaned skeleton's sampling");
     line.skeleton_app = skeleton;
 
     CLI::App* quality = app.add_subcommand("quality", "Measure a hex mesh: scaled Jacobian, conformity, boundary, distance");
-    quality->add_option("MESH", line.quality.mesh, "Hex mesh (.mesh, .vtk, .vtu, .msh)")
-        ->required()
-        ->check(CLI::ExistingFile);
-    quality->add_option("--surface", line.quality.surface, "Reference surface for the two-sided distance")
-        ->check(CLI::ExistingFile);
+    quality->add_option("MESH", line.quality.mesh, "Hex mesh (.mesh, .vtk, .vtu, .msh)")->required();
+    quality->add_option("--surface", line.quality.surface, "Reference surface for the two-sided distance");
     quality->add_option("--json", line.quality.json, "Write the report as JSON to this file");
     quality->add_option("--samples", line.quality.n_samples, "Surface samples per side for the distance")
-        ->check(CLI::PositiveNumber)
+        ->check(count_range(1))
         ->capture_default_str();
     quality->add_option("--min-sj", line.quality.min_sj,
-                        "Exit with code 4 when some hex has scaled Jacobian <= this value");
+                        "Exit with code 4 when some hex has scaled Jacobian <= this value")
+        ->check(CLI::Range(-1.0, 1.0));
     quality->add_option("--threads", line.quality.threads, "Threads of the parallel loops (default 0: one per core); the report does not depend on it")
-        ->check(CLI::NonNegativeNumber);
+        ->check(count_range(0));
     line.quality_app = quality;
 
     CLI::App* check = app.add_subcommand("check", "Validate (and repair) a surface and a skeleton");
     check->add_option("SURFACE", line.check.surface, "Closed triangle surface (.obj, .off, .ply, .stl)")
-        ->required()
-        ->check(CLI::ExistingFile);
-    check->add_option("SKELETON", line.check.skeleton, "Curve-skeleton (.skel, .cg, .cgr, polyline .obj)")
-        ->check(CLI::ExistingFile);
+        ->required();
+    check->add_option("SKELETON", line.check.skeleton, "Curve-skeleton (.skel, .cg, .cgr, polyline .obj)");
     check->add_option("-o,--output", line.check.repaired, "Write the repaired surface to this file");
     line.check_app = check;
 }

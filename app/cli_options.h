@@ -3,6 +3,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -27,6 +28,18 @@ struct CheckCommand {
     std::string repaired;
 };
 
+/// A largest distance: absolute (in the surface's units), or relative to the surface's
+/// bounding-box diagonal ("5%").
+struct DistanceLimit {
+    double value = 0;
+    bool is_relative = false;  ///< value is a percentage of the diagonal
+
+    double absolute(double diagonal) const { return is_relative ? value / 100 * diagonal : value; }
+};
+
+/// "0.3" or "5%" (a finite number >= 0, then optionally %), or nothing.
+std::optional<DistanceLimit> parse_distance_limit(const std::string& text);
+
 /// `skelhex mesh SURFACE [SKELETON] -o OUT`
 struct MeshCommand {
     std::string surface;
@@ -39,6 +52,8 @@ struct MeshCommand {
     std::string stats;
     std::string dump;
     std::optional<double> min_sj;
+    std::string max_distance = "5%";  ///< Hausdorff distance above which the exit code is 4
+    std::int64_t max_hexes = PipelineOptions{}.max_hexes;
     int threads = 0;  ///< 0: hardware concurrency
     int n_samples = PipelineOptions{}.report_distance.n_samples;
 };

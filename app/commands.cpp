@@ -10,6 +10,7 @@
 #include <string>
 
 #include "log.h"
+#include "quality_gate.h"
 #include "skelhex/core/error.h"
 #include "skelhex/core/parallel.h"
 #include "skelhex/core/timer.h"
@@ -20,6 +21,7 @@
 #include "skelhex/io/skeleton_io.h"
 #include "skelhex/io/tri_mesh_io.h"
 #include "skelhex/mesh/skeleton_check.h"
+#include "skelhex/mesh/skeleton_scale.h"
 #include "skelhex/mesh/surface_index.h"
 #include "skelhex/mesh/surface_repair.h"
 #include "skelhex/pipeline.h"
@@ -35,6 +37,8 @@ auto about_file(const std::string& path, F&& f)
 {
     try {
         return f();
+    } catch (const TooManyHexes&) {
+        throw;
     } catch (const InputError& e) {
         const std::string what = e.what();
         if (what.rfind(path, 0) == 0) throw;
@@ -80,23 +84,40 @@ int run_mesh(const MeshCommand& command)
     options.resolution_scaling = !command.no_resolution_scaling;
     options.skeleton.recompute_radii = command.recompute_radii;
     options.report_distance.n_samples = command.n_samples;
-    const PipelineResult result = run_pipeline(surface.mesh, skeleton, options, [](const StageReport& stage) {
-        log_info(stage.name + ": " + stage.summary + " (" + fixed_text(stage.seconds, 2) + " s, " +
-                 fixed_text(stage.peak_rss_mb, 0) + " MB)");
-    });
+    options.max_hexes = command.max_hexes;
+    // Errors of the pipeline are the skeleton's when one is given, else the surface's.
+    const std::string& blamed = skeleton ? command.skeleton : command.surface;
+    const PipelineResult result = [&] {
+        try {
+            return about_file(blamed, [&] {
+                return run_pipeline(surface.mesh, skeleton, options, [](const StageReport& stage) {
+                    log_info(stage.name + ": " + stage.summary + " (" +
+                             fixed_text(stage.seconds, 2) + " s, " +
+                             fixed_text(stage.peak_rss_mb, 0) + " MB)");
+                });
+            });
+        } catch (const TooManyHexes& e) {
+            throw InputError(command.surface + ": the mesh would have " +
+                             std::to_string(e.n_hexes) + " hexes after gridding (level " +
+                             std::to_string(e.level) + "), more than --max-hexes " +
+                             std::to_string(e.limit) + ": lower --level or raise --max-hexes");
+        }
+    }();
     for (const auto& warning : result.prepared.warnings) log_warning("skeleton: " + warning);
     write_hex_mesh(command.output, result.mesh());
     if (!command.dump.empty()) write_pipeline_dump(command.dump, result);
     if (!command.stats.empty()) write_text_file(command.stats, pipeline_stats_json(result));
-    std::cout << "wrote " << command.output << "\n" << quality_report_text(result.quality);
-    const double gate = command.min_sj.value_or(0.0);
-    if (result.quality.min_sj <= gate || !result.quality.is_valid()) {
-        log_error("the mesh was written, but " + std::to_string(result.quality.n_inverted) +
-                  " hexes have scaled Jacobian <= " + fixed_text(gate, 3) +
-                  (result.quality.is_valid() || result.quality.n_inverted > 0 ? "" : " (and it is not conforming)"));
-        return exit_quality;
-    }
-    return exit_ok;
+    const QualityGate gate{.min_sj = command.min_sj.value_or(0.0),
+                           .max_distance = *parse_distance_limit(command.max_distance),
+                           .max_distance_text = command.max_distance};
+    std::cout << "wrote " << command.output << "\n"
+              << quality_report_text(result.quality, gate.max_hausdorff(result.quality));
+    const std::vector<std::string> failures = gate_failures(result.quality, result.mesh(), gate);
+    if (failures.empty()) return exit_ok;
+    std::string reason;
+    for (const std::string& failure : failures) reason += (reason.empty() ? "" : "; ") + failure;
+    log_error(command.output + " was written, but " + reason);
+    return exit_quality;
 }
 
 int run_skeleton(const SkeletonCommand& command)
@@ -147,8 +168,8 @@ int run_quality(const QualityCommand& command)
     if (!command.json.empty()) write_text_file(command.json, quality_report_json(report));
     log_info("quality measured in " + std::to_string(timer.seconds()) + " s");
     if (command.min_sj && report.min_sj <= *command.min_sj) {
-        log_error("minimum scaled Jacobian " + std::to_string(report.min_sj) + " <= " +
-                  std::to_string(*command.min_sj));
+        log_error(command.mesh + ": " + hexes_at_or_below_text(mesh, *command.min_sj) +
+                  " (minimum " + fixed_text(report.min_sj, 4) + ")");
         return exit_quality;
     }
     return exit_ok;
@@ -173,16 +194,40 @@ int run_check(const CheckCommand& command)
     std::cout << "skeleton: " << s.points.size() << " nodes, " << s.edges.size() << " edges, "
               << skeleton_cycles(s) << " cycles, " << checked.n_missing_radii
               << " missing radii, " << outside.size() << " nodes outside the surface";
+    double farthest = 0;
+    int farthest_node = no_index;
+    for (const int v : outside) {
+        const double off = index.distance(s.points[v]) / index.bbox_diagonal();
+        if (off > farthest) farthest = off, farthest_node = v;
+    }
     if (!outside.empty()) {
-        double farthest = 0;
-        for (const int v : outside) farthest = std::max(farthest, index.distance(s.points[v]));
-        farthest /= index.bbox_diagonal();
-        std::cout << " (up to " << std::fixed << std::setprecision(1) << 100 * farthest
+        std::cout << " (up to " << fixed_text(100 * farthest, 1)
                   << " % of its bounding-box diagonal"
                   << (farthest > max_node_outside ? ": too far, mesh would refuse this skeleton" : "")
-                  << ")" << std::defaultfloat;
+                  << ")";
     }
     std::cout << "\n";
+    const SkeletonScale scale = measure_skeleton_scale(s, index);
+    std::cout << "size against the surface: extent " << fixed_text(scale.extent_factor, 2)
+              << " times smaller";
+    if (scale.radius_factor) {
+        std::cout << ", radii " << fixed_text(*scale.radius_factor, 2)
+                  << " times smaller than the room around their nodes (median of "
+                  << scale.n_radii_compared << ")";
+    }
+    std::cout << " (1 when they agree; mesh refuses a factor above "
+              << fixed_text(max_scale_factor, 0) << " or below 1/" << fixed_text(max_scale_factor, 0)
+              << ")\n";
+    // The same refusals as mesh's, in its order.
+    if (const auto mismatch = scale_mismatch(scale))
+        throw InputError(command.skeleton + ": " + *mismatch + "; mesh would refuse it");
+    if (farthest > max_node_outside) {
+        throw InputError(command.skeleton + ": node " + std::to_string(farthest_node) + " lies " +
+                         fixed_text(100 * farthest, 1) +
+                         " % of the surface's bounding-box diagonal outside it (mesh moves nodes "
+                         "inside only within " +
+                         fixed_text(100 * max_node_outside, 1) + " %); mesh would refuse it");
+    }
     return exit_ok;
 }
 

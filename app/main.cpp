@@ -3,11 +3,27 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
+#include <new>
+#include <string>
 
 #include "cli_options.h"
 #include "commands.h"
 #include "log.h"
 #include "skelhex/core/error.h"
+
+namespace {
+
+/// CLI11's message on one line, with where to find the usage.
+std::string usage_error_text(std::string message)
+{
+    for (char& c : message) {
+        if (c == '\n') c = ' ';
+    }
+    while (!message.empty() && message.back() == ' ') message.pop_back();
+    return message + " (skelhex --help for the usage)";
+}
+
+}  // namespace
 
 int main(int argc, char** argv)
 {
@@ -17,8 +33,15 @@ int main(int argc, char** argv)
     declare_options(app, line);
     try {
         app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e) == 0 ? 0 : exit_usage;
+        log_error(usage_error_text(e.what()));
+        return exit_usage;
     }
     set_verbosity(line.quiet ? Verbosity::quiet
                              : (line.verbose ? Verbosity::verbose : Verbosity::normal));
@@ -36,9 +59,15 @@ int main(int argc, char** argv)
     } catch (const skelhex::SolverError& e) {
         log_error(e.what());
         return exit_solver;
+    } catch (const skelhex::InternalError& e) {
+        log_error(std::string(e.what()) + " (a defect of skelhex: please report it with the input)");
+        return exit_solver;
+    } catch (const std::bad_alloc&) {
+        log_error("out of memory");
+        return exit_solver;
     } catch (const std::exception& e) {
         log_error(std::string("unexpected failure: ") + e.what());
-        return exit_input;
+        return exit_solver;
     }
     return exit_usage;
 }

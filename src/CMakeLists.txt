@@ -6,6 +6,7 @@ add_library(skelhex
   skelhex/io/atomic_file.cpp
   skelhex/io/debug_io.cpp
   skelhex/io/hex_mesh_io.cpp
+  skelhex/io/input_file.cpp
   skelhex/io/report_io.cpp
   skelhex/io/skeleton_io.cpp
   skelhex/io/tri_mesh_io.cpp
@@ -14,6 +15,7 @@ add_library(skelhex
   skelhex/mesh/skeleton.cpp
   skelhex/mesh/skeleton_arcs.cpp
   skelhex/mesh/skeleton_check.cpp
+  skelhex/mesh/skeleton_scale.cpp
   skelhex/mesh/surface_distance.cpp
   skelhex/mesh/surface_index.cpp
   skelhex/mesh/surface_repair.cpp

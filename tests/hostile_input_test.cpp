@@ -121,8 +121,8 @@ TEST(HostileInput, an_output_that_cannot_be_written_fails_before_the_work)
 
 TEST(HostileInput, a_skeleton_that_does_not_fit_its_surface_fails_cleanly)
 {
-    // block.skel belongs to another copy of the block (the data README): every node lies
-    // outside block_vhacd.off, node 0 by 12 % of its diagonal.
+    // block.skel belongs to another copy of the block (the data README), 64 times smaller than
+    // block_vhacd.off: every node lies outside it, node 0 by 12 % of its diagonal.
     const auto surface = test::shared_data("surfaces/block_vhacd.off");
     const auto skeleton = test::shared_data("skeletons/block.skel");
     if (!surface || !skeleton) SKELHEX_SKIP_WITHOUT("shared data not found");
@@ -132,12 +132,13 @@ TEST(HostileInput, a_skeleton_that_does_not_fit_its_surface_fails_cleanly)
                                           " -o " + test::quoted(out) + " 2>&1 >/dev/null");
     EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_NE(result.output.find("error: "), std::string::npos) << result.output;
-    EXPECT_NE(result.output.find("frame and scale"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("64.3 times smaller"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("same units and frame"), std::string::npos) << result.output;
     EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
     EXPECT_FALSE(fs::exists(out));
 }
 
-TEST(HostileInput, check_says_how_far_outside_a_skeleton_in_another_frame_lies)
+TEST(HostileInput, check_says_how_far_outside_a_skeleton_in_another_frame_lies_and_refuses_it)
 {
     // SANTA's skeleton belongs to santa_in_skel_frame.obj, not santa.off (the data README).
     const auto surface = test::shared_data("surfaces/santa.off");
@@ -145,7 +146,7 @@ TEST(HostileInput, check_says_how_far_outside_a_skeleton_in_another_frame_lies)
     if (!surface || !skeleton) SKELHEX_SKIP_WITHOUT("shared data not found");
     const auto result = test::run_command(test::quoted(SKELHEX_CLI) + " -q check " +
                                           test::quoted(*surface) + " " + test::quoted(*skeleton));
-    EXPECT_EQ(result.exit_code, 0) << result.output;
+    EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_NE(result.output.find("28 nodes outside the surface (up to 27.5 % of its bounding-box "
                                  "diagonal: too far, mesh would refuse this skeleton)"),
               std::string::npos)

@@ -411,8 +411,10 @@ TEST(SkeletonIo, rejects_a_huge_count_without_allocating_it)
 
 TEST(SkeletonIo, reports_unknown_extension_listing_supported_ones)
 {
+    const fs::path path = test::temp_dir() / "skeleton.xyz";
+    std::ofstream(path) << "1 2 3\n";
     try {
-        read_skeleton("skeleton.xyz");
+        read_skeleton(path);
         FAIL() << "no IoError";
     } catch (const IoError& e) {
         EXPECT_NE(std::string(e.what()).find("supported: .skel, .cg, .cgr, .obj"),

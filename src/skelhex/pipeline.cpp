@@ -8,6 +8,7 @@
 #include "skelhex/core/memory.h"
 #include "skelhex/core/timer.h"
 #include "skelhex/mesh/hex_topology.h"
+#include "skelhex/mesh/skeleton_scale.h"
 #include "skelhex/mesh/surface_distance.h"
 #include "skelhex/mesh/surface_index.h"
 #include "skelhex/quality/hex_quality.h"
@@ -155,6 +156,9 @@ void mesh_from_skeleton(const TriMesh& surface,
            cat("level ", r.gridded.level, ": ", r.gridded.mesh.hexes.size(), " hexes, cones ",
                gs.n_cones_1x1_to_2x2, " 1x1->2x2, ", gs.n_cones_2x2_to_4x4, " 2x2->4x4, ",
                gs.n_cones_finer, " finer, ", gs.n_cones_dropped, " dropped"));
+    const auto n_hexes = static_cast<std::int64_t>(r.gridded.mesh.hexes.size());
+    if (options.max_hexes > 0 && n_hexes > options.max_hexes)
+        throw TooManyHexes(n_hexes, options.max_hexes, r.gridded.level);
 
     mesh_from_projection(r.gridded, surface, index, options, options.projection, r, clock);
     // Over a small feature a few boundary quads can stay folded, and whether the untangling
@@ -235,6 +239,14 @@ void retry_with_smoothed_paths(const TriMesh& surface,
 
 }  // namespace
 
+TooManyHexes::TooManyHexes(std::int64_t n_hexes_, std::int64_t limit_, int level_)
+    : InputError(cat("the mesh would have ", n_hexes_, " hexes after gridding (level ", level_,
+                     "), more than the limit of ", limit_)),
+      n_hexes(n_hexes_),
+      limit(limit_),
+      level(level_)
+{}
+
 PipelineResult run_pipeline(const TriMesh& surface,
                             const std::optional<Skeleton>& skeleton,
                             const PipelineOptions& options,
@@ -247,6 +259,11 @@ PipelineResult run_pipeline(const TriMesh& surface,
 
     Skeleton cleaned;  // of the extraction, for its retry
     if (skeleton) {
+        if (options.check_scale) {
+            const auto mismatch = scale_mismatch(measure_skeleton_scale(*skeleton, index),
+                                                 !options.skeleton.recompute_radii);
+            if (mismatch) throw InputError(*mismatch);
+        }
         r.input_skeleton = *skeleton;
     } else {
         ExtractedSkeleton extracted = extract_skeleton(surface, index, options.extraction);

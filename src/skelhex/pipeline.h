@@ -2,11 +2,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "skelhex/core/error.h"
 #include "skelhex/mesh/hex_mesh.h"
 #include "skelhex/mesh/skeleton.h"
 #include "skelhex/mesh/tri_mesh.h"
@@ -56,6 +58,20 @@ struct PipelineOptions {
     /// 2.1 % and the Hausdorff distance within 5.4 % (with 50 000: 2.2 % and 4.7 %), at half the
     /// time of 50 000.
     SurfaceDistanceOptions report_distance{.n_samples = 20000};
+    /// A given skeleton whose size disagrees with the surface's (measure_skeleton_scale: its
+    /// extent or its radii off by more than max_scale_factor) is refused before any work.
+    bool check_scale = true;
+    /// A structure with more hexes than this after gridding is refused before the projection
+    /// (TooManyHexes); 0: no limit.
+    std::int64_t max_hexes = 5'000'000;
+};
+
+/// The gridded structure has more hexes than PipelineOptions::max_hexes.
+struct TooManyHexes : InputError {
+    TooManyHexes(std::int64_t n_hexes, std::int64_t limit, int level);
+    std::int64_t n_hexes;
+    std::int64_t limit;
+    int level;  ///< of the gridded structure
 };
 
 /// What a stage did: for the progress line, the report and --stats.
@@ -89,7 +105,8 @@ struct PipelineResult {
 };
 
 /// Runs the whole method on a repaired (closed, manifold, outward) surface and, when given, a
-/// checked skeleton; without a skeleton one is extracted. `on_stage` is called after every
+/// checked skeleton; without a skeleton one is extracted. Throws InputError for a skeleton of
+/// another scale (check_scale) and TooManyHexes (max_hexes). `on_stage` is called after every
 /// stage (progress). The only code that knows the order of the stages.
 PipelineResult run_pipeline(const TriMesh& surface,
                             const std::optional<Skeleton>& skeleton,

@@ -2,15 +2,18 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "skelhex/core/assert.h"
 
-#include <cstdio>
-#include <cstdlib>
+#include <string>
+
+#include "skelhex/core/error.h"
 
 namespace skelhex::detail {
 
 void assertion_failed(const char* expr, const char* file, int line, const char* func)
 {
-    std::fprintf(stderr, "skelhex: assertion failed: %s at %s:%d in %s\n", expr, file, line, func);
-    std::abort();
+    std::string name = file;
+    name = name.substr(name.find_last_of('/') + 1);
+    throw InternalError("internal check failed: " + std::string(expr) + " at " + name + ":" +
+                        std::to_string(line) + " in " + func);
 }
 
 }  // namespace skelhex::detail

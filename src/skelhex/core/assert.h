@@ -8,7 +8,8 @@ namespace skelhex::detail {
 
 }  // namespace skelhex::detail
 
-/// Checks a cheap invariant; stays on in release builds and aborts with file:line:function.
+/// Checks a cheap invariant; stays on in release builds and throws InternalError naming the
+/// expression, file:line and function.
 #define SKH_ASSERT(expr) \
     ((expr) ? static_cast<void>(0)                                                  \
             : ::skelhex::detail::assertion_failed(#expr, __FILE__, __LINE__, __func__))

@@ -22,4 +22,11 @@ struct SolverError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+/// An internal invariant does not hold (SKH_ASSERT): a defect of skelhex that some input
+/// reached. Thrown rather than aborting, so that a command still ends with a message and an
+/// exit code, and leaves no partial output.
+struct InternalError : std::logic_error {
+    using std::logic_error::logic_error;
+};
+
 }  // namespace skelhex

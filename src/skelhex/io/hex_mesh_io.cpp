@@ -19,6 +19,7 @@
 
 #include "skelhex/core/error.h"
 #include "skelhex/io/atomic_file.h"
+#include "skelhex/io/input_file.h"
 
 namespace skelhex {
 
@@ -1566,6 +1567,7 @@ void write_hex_mesh(const std::filesystem::path& path,
 
 HexMesh read_hex_mesh(const std::filesystem::path& path)
 {
+    check_can_read(path);
     const std::optional<Format> format = format_of(path);
     if (!format) {
         throw IoError("cannot read " + path.string() + ": unknown hex mesh extension '" +

@@ -85,7 +85,7 @@ std::string quality_report_json(const QualityReport& r)
     return j.dump(2) + "\n";
 }
 
-std::string quality_report_text(const QualityReport& r)
+std::string quality_report_text(const QualityReport& r, const std::optional<double>& max_hausdorff)
 {
     std::ostringstream s;
     s.imbue(std::locale::classic());
@@ -109,7 +109,16 @@ std::string quality_report_text(const QualityReport& r)
         s << "distance to surface: mean " << general(std::max(d.mean_a_to_b, d.mean_b_to_a) / diag * 100)
           << "% of bbox diagonal, Hausdorff " << general(d.hausdorff / diag * 100) << "%\n";
     }
-    s << (r.is_valid() ? "valid" : "INVALID") << "\n";
+    const bool is_near = !(r.distance && max_hausdorff) || r.distance->hausdorff <= *max_hausdorff;
+    if (!r.is_valid()) {
+        s << "INVALID\n";
+    } else if (!is_near) {
+        s << "INVALID: too far from the surface (Hausdorff distance above "
+          << general(*max_hausdorff / (r.distance->diagonal > 0 ? r.distance->diagonal : 1) * 100)
+          << "% of bbox diagonal)\n";
+    } else {
+        s << "valid\n";
+    }
     return s.str();
 }
 

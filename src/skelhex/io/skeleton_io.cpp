@@ -16,6 +16,7 @@
 
 #include "skelhex/core/error.h"
 #include "skelhex/io/atomic_file.h"
+#include "skelhex/io/input_file.h"
 
 namespace skelhex {
 
@@ -674,6 +675,7 @@ std::string output_extension(const fs::path& path)
 
 SkeletonRead read_skeleton(const std::filesystem::path& path)
 {
+    check_can_read(path);
     const std::string ext = lower_extension(path);
     if (ext != ".skel" && ext != ".cg" && ext != ".cgr" && ext != ".obj") {
         const std::string format = ext.empty() ? "no extension" : "unknown format " + excerpt(ext);

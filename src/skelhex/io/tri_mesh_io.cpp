@@ -22,6 +22,7 @@
 
 #include "skelhex/core/error.h"
 #include "skelhex/io/atomic_file.h"
+#include "skelhex/io/input_file.h"
 
 namespace skelhex {
 namespace {
@@ -960,6 +961,7 @@ std::string stl_bytes(const TriMesh& mesh)
 
 TriMeshRead read_tri_mesh(const std::filesystem::path& path)
 {
+    check_can_read(path);
     const std::string file = path.string();
     const std::string ext = lower_extension(path);
     if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl") {

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <locale>
+#include <sstream>
 
-#include "skelhex/core/assert.h"
+#include "skelhex/core/error.h"
 #include "skelhex/mesh/skeleton_check.h"
 #include "skelhex/mesh/surface_index.h"
 #include "skelhex/stages/clean_skeleton.h"
@@ -27,6 +29,44 @@ int count_leaves(const Skeleton& skeleton)
 void append(std::vector<std::string>& to, const std::vector<std::string>& from)
 {
     to.insert(to.end(), from.begin(), from.end());
+}
+
+std::string node_text(const Skeleton& s, std::size_t v)
+{
+    std::ostringstream out;
+    out.imbue(std::locale::classic());
+    out << "skeleton node " << v << " at (" << s.points[v].x() << ", " << s.points[v].y() << ", "
+        << s.points[v].z() << ")";
+    return out.str();
+}
+
+/// What the tubular structure needs of the prepared skeleton. A skeleton far from its surface
+/// (nodes folded back outside, radii of another scale) can end the preparation without it:
+/// an InputError naming the cause rather than a wrong structure.
+void check_prepared(const Skeleton& s, const SurfaceIndex& surface, int n_cycles)
+{
+    const int n_pieces = skeleton_components(s);
+    if (n_pieces != 1) {
+        throw InputError("the skeleton fell into " + std::to_string(n_pieces) +
+                         " pieces while nodes outside the surface were moved inside or dropped");
+    }
+    const int n_cycles_after = skeleton_cycles(s);
+    if (n_cycles_after != n_cycles) {
+        throw InputError("the skeleton's " + std::to_string(n_cycles) + " cycles became " +
+                         std::to_string(n_cycles_after) +
+                         " while nodes outside the surface were moved inside or dropped");
+    }
+    for (std::size_t v = 0; v < s.points.size(); ++v) {
+        if (!surface.contains(s.points[v])) {
+            throw InputError(node_text(s, v) +
+                             " is still outside the surface after the skeleton's clean-up: "
+                             "is the skeleton that of this surface?");
+        }
+        if (!(std::isfinite(s.radii[v]) && s.radii[v] > 0)) {
+            throw InputError(node_text(s, v) + " has no positive radius after the clean-up " +
+                             "(it lies on the surface)");
+        }
+    }
 }
 
 }  // namespace
@@ -121,11 +161,7 @@ PreparedSkeleton prepare_skeleton(const Skeleton& skeleton,
         stats.n_clearance_removed += cleared.n_changes;
     }
 
-    SKH_ASSERT(skeleton_components(s) == 1);
-    SKH_ASSERT(skeleton_cycles(s) == stats.n_cycles);
-    for (size_t v = 0; v < s.points.size(); ++v) {
-        SKH_ASSERT(s.radii[v] > 0 && surface.contains(s.points[v]));
-    }
+    check_prepared(s, surface, stats.n_cycles);
     stats.n_nodes_after = static_cast<int>(s.points.size());
     stats.n_leaves_after = count_leaves(s);
     result.skeleton = std::move(s);
