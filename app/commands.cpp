@@ -208,16 +208,14 @@ int run_check(const CheckCommand& command)
     }
     std::cout << "\n";
     const SkeletonScale scale = measure_skeleton_scale(s, index);
-    std::cout << "size against the surface: extent " << fixed_text(scale.extent_factor, 2)
-              << " times smaller";
+    std::cout << "size against the surface: its box is " << fixed_text(scale.extent_factor, 2)
+              << " times the skeleton's spheres'";
     if (scale.radius_factor) {
-        std::cout << ", radii " << fixed_text(*scale.radius_factor, 2)
-                  << " times smaller than the room around their nodes (median of "
-                  << scale.n_radii_compared << ")";
+        std::cout << ", the room around the nodes " << fixed_text(*scale.radius_factor, 2)
+                  << " times their radii (median of " << scale.n_radii_compared << ")";
     }
-    std::cout << " (1 when they agree; mesh refuses a factor above "
-              << fixed_text(max_scale_factor, 0) << " or below 1/" << fixed_text(max_scale_factor, 0)
-              << ")\n";
+    std::cout << "; mesh refuses a factor beyond " << fixed_text(max_scale_factor, 0)
+              << " either way\n";
     // The same refusals as mesh's, in its order.
     if (const auto mismatch = scale_mismatch(scale))
         throw InputError(command.skeleton + ": " + *mismatch + "; mesh would refuse it");

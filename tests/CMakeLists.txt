@@ -14,6 +14,9 @@ add_executable(skelhex_tests
   hostile_input_test.cpp
   skeleton_io_test.cpp
   skeleton_check_test.cpp
+  skeleton_scale_test.cpp
+  cli_contract_test.cpp
+  perturbed_skeleton_test.cpp
   split_levels_test.cpp
   pillow_test.cpp
   pipeline_retry_test.cpp

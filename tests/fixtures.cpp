@@ -9,11 +9,16 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 #include <map>
 #include <numbers>
 #include <random>
 #include <utility>
 #include <vector>
+
+#include <unistd.h>
 
 #include "skelhex/io/skeleton_io.h"
 #include "skelhex/io/tri_mesh_io.h"
@@ -236,6 +241,29 @@ CommandResult run_command(const std::string& command)
     const int status = pclose(pipe);
     result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return result;
+}
+
+CliResult run_cli(const std::string& arguments)
+{
+    std::string err_path = (std::filesystem::temp_directory_path() / "skelhex_cli_XXXXXX").string();
+    const int fd = mkstemp(err_path.data());
+    if (fd >= 0) close(fd);
+    const CommandResult run =
+        run_command(quoted(std::filesystem::path(SKELHEX_CLI)) + " " + arguments + " 2>" +
+                    quoted(std::filesystem::path(err_path)));
+    CliResult result{run.exit_code, run.output, ""};
+    std::ifstream in(err_path);
+    result.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    std::filesystem::remove(err_path);
+    return result;
+}
+
+std::vector<std::string> text_lines(const std::string& text)
+{
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
 }
 
 std::string quoted(const std::filesystem::path& path)

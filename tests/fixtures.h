@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "skelhex/mesh/hex_mesh.h"
 #include "skelhex/mesh/skeleton.h"
@@ -82,6 +83,18 @@ struct CommandResult {
     std::string output;
 };
 CommandResult run_command(const std::string& command);
+
+/// Runs the skelhex command line with `arguments` (shell words); returns its exit code (-1 when
+/// a signal ended it), stdout and stderr apart.
+struct CliResult {
+    int exit_code = -1;
+    std::string out;
+    std::string err;
+};
+CliResult run_cli(const std::string& arguments);
+
+/// The lines of a text, without their newlines.
+std::vector<std::string> text_lines(const std::string& text);
 
 /// A path as one shell word, in single quotes.
 std::string quoted(const std::filesystem::path& path);

@@ -38,19 +38,30 @@ std::optional<std::string> units_of_ratio(double factor)
                                               {100, "cm", "m"},
                                               {304.8, "mm", "feet"},
                                               {1000, "mm", "m"}}};
+    // The nearest within a factor of 1.6: the extent of a skeleton whose nodes all lie outside
+    // the surface is that of its nodes alone, some way off the ratio of the units.
+    const Ratio* nearest = nullptr;
     for (const Ratio& r : ratios) {
-        if (std::abs(std::log(factor / r.factor)) < std::log(1.15))
-            return std::string(r.small) + " against " + r.large;
+        if (!nearest || std::abs(std::log(factor / r.factor)) <
+                            std::abs(std::log(factor / nearest->factor)))
+            nearest = &r;
     }
-    return std::nullopt;
+    if (std::abs(std::log(factor / nearest->factor)) > std::log(1.6)) return std::nullopt;
+    return std::string(nearest->small) + " against " + nearest->large;
 }
 
 std::string number_text(double x)
 {
     std::ostringstream s;
     s.imbue(std::locale::classic());
-    s.precision(x < 10 ? 2 : 3);
-    s << x;
+    if (x < 10) {
+        s.precision(2);
+        s << x;
+    } else {
+        s << std::fixed;
+        s.precision(x < 100 ? 1 : 0);
+        s << x;
+    }
     return s.str();
 }
 
@@ -88,7 +99,9 @@ SkeletonScale measure_skeleton_scale(const Skeleton& skeleton, const SurfaceInde
         const double depth = inside ? surface.distance(p) : 0;
         const double file_radius = v < skeleton.radii.size() ? skeleton.radii[v] : 0;
         const bool has_radius = is_valid_radius(file_radius);
-        const double r = has_radius ? file_radius : depth;
+        // A sphere no bigger than the room around its node: radii of another scale than the
+        // nodes (to be estimated anew: --recompute-radii) do not stretch the extent.
+        const double r = has_radius ? std::min(file_radius, depth) : depth;
         lo = lo.cwiseMin(p - Vec3::Constant(r));
         hi = hi.cwiseMax(p + Vec3::Constant(r));
         if (has_radius && inside && depth > 0) depth_over_radius.push_back(depth / file_radius);

@@ -16,8 +16,9 @@ class SurfaceIndex;
 /// its mesh misses the surface everywhere.
 struct SkeletonScale {
     /// The surface's bounding-box diagonal over the bounding-box diagonal of the skeleton's
-    /// spheres (each node grown by its radius: the file's where valid, else its distance to the
-    /// surface). 1 when they agree; 1000 for a skeleton in metres and a surface in millimetres.
+    /// spheres (each node grown by its radius, the file's where valid, but at most its distance
+    /// to the surface, 0 outside). 1 when they agree; 1000 for a skeleton in metres and a
+    /// surface in millimetres, even with its radii ignored.
     double extent_factor = 1;
     /// The median, over the nodes inside the surface with a valid radius in the file, of each
     /// node's distance to the surface over its radius (the median, for published skeletons have
@@ -31,11 +32,11 @@ struct SkeletonScale {
 SkeletonScale measure_skeleton_scale(const Skeleton& skeleton, const SurfaceIndex& surface);
 
 /// Extents or radii that disagree by more than this factor, either way, are refused. On the
-/// shared models the extent factor lies within 0.99-1.01 with their given skeletons and
+/// shared models the extent factor lies within 1.00-1.06 with their given skeletons and
 /// 1.00-1.21 with extracted ones (rockerarm), the radius factor within 0.68-1.07 (DINOSAUR's
 /// radii are the largest against their room); a mistake of units is a factor of 10 or more
-/// (mm against cm), so 3 keeps a margin of 2.5 on both sides. A factor of 2.54 (cm against
-/// inches) passes.
+/// (mm against cm), so 3 keeps a margin of 2.5 from the models and of 3 from the units. A
+/// factor of 2.54 (cm against inches) passes.
 inline constexpr double max_scale_factor = 3;
 
 /// Why the skeleton and the surface are not at the same scale (one line naming the factor and
