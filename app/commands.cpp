@@ -184,8 +184,13 @@ int run_check(const CheckCommand& command)
               << " non-manifold edges, " << d.n_nonmanifold_vertices << " non-manifold vertices, "
               << d.n_degenerate_triangles << " degenerate triangles, " << d.n_components
               << " components" << (d.is_inward ? ", inward" : "") << "\n";
-    if (!command.repaired.empty()) write_tri_mesh(command.repaired, surface.mesh);
-    if (command.skeleton.empty()) return exit_ok;
+    auto write_repaired = [&] {
+        if (!command.repaired.empty()) write_tri_mesh(command.repaired, surface.mesh);
+    };
+    if (command.skeleton.empty()) {
+        write_repaired();
+        return exit_ok;
+    }
 
     const CheckedSkeleton checked = load_skeleton(command.skeleton);
     const SurfaceIndex index(surface.mesh);
@@ -226,6 +231,7 @@ int run_check(const CheckCommand& command)
                          "inside only within " +
                          fixed_text(100 * max_node_outside, 1) + " %); mesh would refuse it");
     }
+    write_repaired();
     return exit_ok;
 }
 

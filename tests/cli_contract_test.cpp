@@ -6,8 +6,11 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <utility>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -132,6 +135,62 @@ TEST(CliContract, the_summary_says_valid_only_within_the_distance)
     EXPECT_EQ(test::text_lines(far.out).back().rfind("INVALID: too far from the surface", 0), 0u)
         << far.out;
     EXPECT_NE(far.err.find("above --max-distance 0.00001"), std::string::npos) << far.err;
+}
+
+/// A unit cube, n x n quads a face, each split in two triangles, outward.
+std::string cube_obj(int n)
+{
+    std::string text;
+    std::map<std::array<int, 3>, int> index;  // grid point -> OBJ index
+    auto point = [&](const std::array<int, 3>& g) {
+        const auto [it, is_new] = index.emplace(g, static_cast<int>(index.size()) + 1);
+        if (is_new) {
+            text += "v " + std::to_string(static_cast<double>(g[0]) / n) + " " +
+                    std::to_string(static_cast<double>(g[1]) / n) + " " +
+                    std::to_string(static_cast<double>(g[2]) / n) + "\n";
+        }
+        return it->second;
+    };
+    std::string faces;
+    for (int axis = 0; axis < 3; ++axis) {
+        for (const int side : {0, n}) {
+            for (int i = 0; i < n; ++i) {
+                for (int j = 0; j < n; ++j) {
+                    const std::array<std::array<int, 2>, 4> uv = {{{i, j}, {i + 1, j}, {i + 1, j + 1}, {i, j + 1}}};
+                    std::array<int, 4> quad{};
+                    for (int k = 0; k < 4; ++k) {
+                        std::array<int, 3> g{};
+                        g[axis] = side;
+                        g[(axis + 1) % 3] = uv[k][0];
+                        g[(axis + 2) % 3] = uv[k][1];
+                        quad[k] = point(g);
+                    }
+                    if (side == 0) std::swap(quad[1], quad[3]);
+                    faces += "f " + std::to_string(quad[0]) + " " + std::to_string(quad[1]) + " " +
+                             std::to_string(quad[2]) + "\nf " + std::to_string(quad[0]) + " " +
+                             std::to_string(quad[2]) + " " + std::to_string(quad[3]) + "\n";
+                }
+            }
+        }
+    }
+    return text + faces;
+}
+
+// A tubular method on a cube: the mesh is valid but far from the corners, which the distance
+// gate tells (exit code 4, the mesh written) instead of a silent "valid".
+TEST(CliContract, a_cube_is_meshed_but_fails_the_distance_gate)
+{
+    const fs::path dir = test::temp_dir();
+    const fs::path surface = dir / "cube.obj";
+    std::ofstream(surface) << cube_obj(8);
+    const fs::path out = dir / "cube.mesh";
+    const test::CliResult run =
+        test::run_cli("-q mesh " + test::quoted(surface) + " -o " + test::quoted(out));
+    EXPECT_EQ(run.exit_code, 4) << run.err;
+    EXPECT_TRUE(fs::exists(out));
+    EXPECT_NE(run.err.find("is above --max-distance 5%"), std::string::npos) << run.err;
+    ASSERT_FALSE(test::text_lines(run.out).empty());
+    EXPECT_NE(test::text_lines(run.out).back(), "valid");
 }
 
 TEST(CliContract, the_min_sj_gate_counts_the_hexes_at_or_below_it)
