@@ -121,7 +121,7 @@ TEST(HostileInput, an_output_that_cannot_be_written_fails_before_the_work)
 
 TEST(HostileInput, a_skeleton_that_does_not_fit_its_surface_fails_cleanly)
 {
-    // block.skel belongs to another copy of the block (the data README), 64 times smaller than
+    // block.skel belongs to another copy of the block (the data README), far smaller than
     // block_vhacd.off: every node lies outside it, node 0 by 12 % of its diagonal.
     const auto surface = test::shared_data("surfaces/block_vhacd.off");
     const auto skeleton = test::shared_data("skeletons/block.skel");
@@ -132,7 +132,9 @@ TEST(HostileInput, a_skeleton_that_does_not_fit_its_surface_fails_cleanly)
                                           " -o " + test::quoted(out) + " 2>&1 >/dev/null");
     EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_NE(result.output.find("error: "), std::string::npos) << result.output;
-    EXPECT_NE(result.output.find("64.3 times smaller"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("79.8 times smaller than the surface's bounding box"),
+              std::string::npos)
+        << result.output;
     EXPECT_NE(result.output.find("same units and frame"), std::string::npos) << result.output;
     EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
     EXPECT_FALSE(fs::exists(out));
