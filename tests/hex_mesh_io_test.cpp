@@ -298,6 +298,21 @@ TEST(HexMeshIo, reads_extensions_without_case)
     expect_same_mesh(read_hex_mesh(path), mesh);
 }
 
+TEST(HexMeshIo, parses_text_in_memory_as_the_file_of_that_name)
+{
+    const fs::path path = test::temp_dir() / "grid.msh";
+    const HexMesh mesh = jittered_grid();
+    write_hex_mesh(path, mesh);
+    expect_same_mesh(parse_hex_mesh(text_of(path), "memory.MSH"), mesh);
+    try {
+        parse_hex_mesh("MeshVersionFormatted 1\nDimension 2\n", "in/memory.mesh");
+        FAIL() << "no InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "in/memory.mesh:2: Dimension 2 mesh, expected Dimension 3");
+    }
+    EXPECT_THROW(parse_hex_mesh("OFF\n", "memory.off"), IoError);
+}
+
 TEST(HexMeshIo, rejects_unknown_extension_listing_supported_ones)
 {
     const fs::path path = test::temp_dir() / "grid.obj";

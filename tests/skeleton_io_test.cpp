@@ -428,6 +428,22 @@ TEST(SkeletonIo, reports_a_missing_file_as_io_error)
     EXPECT_THROW(read_skeleton(test::temp_dir()), IoError);
 }
 
+TEST(SkeletonIo, parses_text_in_memory_as_the_file_of_that_name)
+{
+    const SkeletonRead read = parse_skeleton("# D:3 NV:3 NE:2\nv 0 0 0 1\nv 1 0 0 1\n"
+                                             "v 2 0 0 1\ne 0 1\ne 1 2\n",
+                                             "memory.CG");
+    EXPECT_EQ(read.skeleton.points.size(), 3u);
+    EXPECT_EQ(read.skeleton.edges, (std::vector<std::array<int, 2>>{{0, 1}, {1, 2}}));
+    try {
+        parse_skeleton("v 0 0 0\nl 1 2\n", "in/memory.obj");
+        FAIL() << "no InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()), "in/memory.obj:2: vertex index 2, but there are 1 vertices");
+    }
+    EXPECT_THROW(parse_skeleton("1\n", "memory.xyz"), IoError);
+}
+
 TEST(SkeletonIo, reads_extensions_in_any_case)
 {
     const Skeleton s = read_text_as("UPPER.CGR", "v 0 0 0 1\nv 1 0 0 1\ne 0 1\n").skeleton;

@@ -239,6 +239,23 @@ TEST(TriMeshIo, reads_ascii_ply_with_extra_properties)
     expect_same_mesh(read_tri_mesh(dir / "cube.ply").mesh, cube, 0.0);
 }
 
+TEST(TriMeshIo, parses_bytes_in_memory_as_the_file_of_that_name)
+{
+    TempDir dir;
+    const std::string bytes = binary_ply(true);
+    write_file(dir / "cube.ply", bytes);
+    expect_same_mesh(parse_tri_mesh(bytes, "memory.PLY").mesh,
+                     read_tri_mesh(dir / "cube.ply").mesh, 0.0);
+    try {
+        parse_tri_mesh("v 0 0 0\nf 1 2 3\n", "in/memory.obj");
+        FAIL() << "no InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("in/memory.obj:2: face index 2 out of range", 0), 0u)
+            << e.what();
+    }
+    EXPECT_THROW(parse_tri_mesh("OFF\n", "memory.xyz"), InputError);
+}
+
 TEST(TriMeshIo, reads_obj_index_forms_and_negative_indices)
 {
     TempDir dir;

@@ -1515,6 +1515,18 @@ Format output_format(const fs::path& path)
     return *format;
 }
 
+/// The format of a hex mesh file; throws IoError for an extension that is not read.
+Format input_format(const fs::path& path)
+{
+    const std::optional<Format> format = format_of(path);
+    if (!format) {
+        throw IoError("cannot read " + path.string() + ": unknown hex mesh extension '" +
+                      path.extension().string() +
+                      "' (supported: " + std::string(supported_extensions) + ")");
+    }
+    return *format;
+}
+
 }  // namespace
 
 void check_hex_mesh_output(const std::filesystem::path& path)
@@ -1564,17 +1576,11 @@ void write_hex_mesh(const std::filesystem::path& path,
     });
 }
 
-HexMesh read_hex_mesh(const std::filesystem::path& path)
+HexMesh parse_hex_mesh(std::string_view data, const std::filesystem::path& name)
 {
-    const std::optional<Format> format = format_of(path);
-    if (!format) {
-        throw IoError("cannot read " + path.string() + ": unknown hex mesh extension '" +
-                      path.extension().string() +
-                      "' (supported: " + std::string(supported_extensions) + ")");
-    }
-    const std::string data = read_file(path);
-    const Source src{data, path.string()};
-    switch (*format) {
+    const Format format = input_format(name);
+    const Source src{data, name.string()};
+    switch (format) {
         case Format::medit:
             return read_medit(src);
         case Format::vtk:
@@ -1585,6 +1591,12 @@ HexMesh read_hex_mesh(const std::filesystem::path& path)
             return read_gmsh(src);
     }
     return {};
+}
+
+HexMesh read_hex_mesh(const std::filesystem::path& path)
+{
+    input_format(path);
+    return parse_hex_mesh(read_file(path), path);
 }
 
 }  // namespace skelhex

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "skelhex/mesh/hex_mesh.h"
@@ -36,5 +37,9 @@ void check_hex_mesh_output(const std::filesystem::path& path);
 /// no hex, a hex on a non-finite vertex or an index out of range; the message names the file
 /// and the line.
 HexMesh read_hex_mesh(const std::filesystem::path& path);
+
+/// Reads a hex mesh held in memory as read_hex_mesh reads the file `name`: the format follows
+/// its extension and the messages name it. Throws IoError for an unknown extension, InputError.
+HexMesh parse_hex_mesh(std::string_view data, const std::filesystem::path& name);
 
 }  // namespace skelhex

@@ -78,7 +78,7 @@ bool is_space(char c)
 
 // Rejects binary files early, so that random bytes give one clear message instead of
 // whatever the line parser happens to trip over first.
-void check_is_text(const std::string& name, const std::string& text)
+void check_is_text(const std::string& name, std::string_view text)
 {
     for (std::size_t i = 0; i < text.size(); ++i) {
         const auto c = static_cast<unsigned char>(text[i]);
@@ -670,9 +670,8 @@ std::string output_extension(const fs::path& path)
     return ext;
 }
 
-}  // namespace
-
-SkeletonRead read_skeleton(const std::filesystem::path& path)
+/// The lower-case extension of a skeleton file; throws IoError for one that is not read.
+std::string skeleton_extension(const fs::path& path)
 {
     const std::string ext = lower_extension(path);
     if (ext != ".skel" && ext != ".cg" && ext != ".cgr" && ext != ".obj") {
@@ -680,13 +679,20 @@ SkeletonRead read_skeleton(const std::filesystem::path& path)
         throw IoError(path.string() + ": " + format + " for a skeleton" +
                       " (supported: " + std::string(supported_read) + ")");
     }
-    const std::string name = path.string();
-    const std::string text = read_text(path);
-    check_is_text(name, text);
+    return ext;
+}
+
+}  // namespace
+
+SkeletonRead parse_skeleton(std::string_view text, const std::filesystem::path& name)
+{
+    const std::string ext = skeleton_extension(name);
+    const std::string file = name.string();
+    check_is_text(file, text);
     const std::vector<Line> lines = split_lines(text);
 
     SkeletonRead result;
-    const Reporter report(name, result.warnings);
+    const Reporter report(file, result.warnings);
     if (ext == ".skel") {
         result.skeleton = read_skel(report, lines);
     } else if (ext == ".cg" || ext == ".cgr") {
@@ -695,6 +701,12 @@ SkeletonRead read_skeleton(const std::filesystem::path& path)
         result.skeleton = read_obj(report, lines);
     }
     return result;
+}
+
+SkeletonRead read_skeleton(const std::filesystem::path& path)
+{
+    skeleton_extension(path);
+    return parse_skeleton(read_text(path), path);
 }
 
 void check_skeleton_output(const std::filesystem::path& path)

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "skelhex/mesh/skeleton.h"
@@ -24,6 +25,10 @@ struct SkeletonRead {
 /// file that cannot be opened, InputError when it is empty, binary, truncated or malformed
 /// (the message names file and line). Values are not judged: NaN or negative radii pass.
 SkeletonRead read_skeleton(const std::filesystem::path& path);
+
+/// Reads a skeleton held in memory as read_skeleton reads the file `name`: the format follows
+/// its extension and the messages name it. Throws IoError for an unknown extension, InputError.
+SkeletonRead parse_skeleton(std::string_view text, const std::filesystem::path& name);
 
 /// Writes a skeleton as .skel (Skeleton Lab) or polyline .obj (`# r` radius lines, `v`, `l`),
 /// atomically: a temporary file in the same folder is renamed over `path`. Doubles are written

@@ -956,22 +956,34 @@ std::string stl_bytes(const TriMesh& mesh)
     return out;
 }
 
-}  // namespace
-
-TriMeshRead read_tri_mesh(const std::filesystem::path& path)
+/// The lower-case extension of a surface file; throws InputError for one that is not read.
+std::string surface_extension(const std::filesystem::path& path)
 {
-    const std::string file = path.string();
     const std::string ext = lower_extension(path);
     if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl") {
-        throw InputError(file + ": unsupported surface format '" + ext +
+        throw InputError(path.string() + ": unsupported surface format '" + ext +
                          "' (use .obj, .off, .ply or .stl)");
     }
-    const std::string data = read_whole_file(path);
+    return ext;
+}
+
+}  // namespace
+
+TriMeshRead parse_tri_mesh(std::string_view data, const std::filesystem::path& name)
+{
+    const std::string file = name.string();
+    const std::string ext = surface_extension(name);
     if (data.empty()) fail(file, "empty file");
     if (ext == ".obj") return read_obj(file, data);
     if (ext == ".off") return read_off(file, data);
     if (ext == ".ply") return read_ply(file, data);
     return read_stl(file, data);
+}
+
+TriMeshRead read_tri_mesh(const std::filesystem::path& path)
+{
+    surface_extension(path);
+    return parse_tri_mesh(read_whole_file(path), path);
 }
 
 void write_tri_mesh(const std::filesystem::path& path, const TriMesh& mesh)

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "skelhex/mesh/tri_mesh.h"
@@ -23,6 +24,10 @@ struct TriMeshRead {
 /// malformed, has non-finite coordinates or indices out of range; the message names the file
 /// and the line or element.
 TriMeshRead read_tri_mesh(const std::filesystem::path& path);
+
+/// Reads a surface held in memory as read_tri_mesh reads the file `name`: the format follows
+/// its extension and the messages name it. Throws InputError.
+TriMeshRead parse_tri_mesh(std::string_view data, const std::filesystem::path& name);
 
 /// Writes a triangle surface (.obj, .off, .ply binary with double coordinates, .stl binary)
 /// atomically: the file appears complete or not at all. Throws IoError, or InputError when a
