@@ -6,6 +6,7 @@ option(SKELHEX_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" OF
 option(SKELHEX_BUILD_EXAMPLES "Build the program that generates examples/" ${PROJECT_IS_TOP_LEVEL})
 option(SKELHEX_WERROR "Treat warnings as errors" OFF)
 option(SKELHEX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SKELHEX_FUZZ "Build only the libFuzzer targets of the readers (clang)" OFF)
 
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -24,6 +25,11 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(TBB REQUIRED)
+
+if(SKELHEX_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 add_subdirectory(src)
 add_subdirectory(app)

@@ -1,0 +1,41 @@
+# libFuzzer targets of the readers, one executable per input format, built by clang with
+# AddressSanitizer and UndefinedBehaviorSanitizer. Only the reader sources are compiled.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "SKELHEX_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++-14)")
+endif()
+
+set(sanitizers address,undefined)
+add_library(skelhex_fuzz_readers STATIC
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/atomic_file.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/hex_mesh_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/skeleton_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/tri_mesh_io.cpp
+)
+target_include_directories(skelhex_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_features(skelhex_fuzz_readers PUBLIC cxx_std_20)
+target_link_libraries(skelhex_fuzz_readers PUBLIC Eigen3::Eigen)
+target_compile_options(skelhex_fuzz_readers PUBLIC
+  -fsanitize=fuzzer-no-link,${sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+skelhex_set_warnings(skelhex_fuzz_readers)
+
+add_custom_target(skelhex_fuzzers)
+
+# fuzz_<name>: the reader of `source` on files with `extension`.
+function(skelhex_add_fuzzer name source extension)
+  add_executable(fuzz_${name} ${source})
+  target_compile_definitions(fuzz_${name} PRIVATE SKELHEX_FUZZ_EXTENSION="${extension}")
+  target_link_libraries(fuzz_${name} PRIVATE skelhex_fuzz_readers)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,${sanitizers})
+  skelhex_set_warnings(fuzz_${name})
+  add_dependencies(skelhex_fuzzers fuzz_${name})
+endfunction()
+
+foreach(format obj off ply stl)
+  skelhex_add_fuzzer(surface_${format} surface_fuzzer.cpp .${format})
+endforeach()
+foreach(format skel cg cgr obj)
+  skelhex_add_fuzzer(skeleton_${format} skeleton_fuzzer.cpp .${format})
+endforeach()
+foreach(format mesh vtk vtu msh)
+  skelhex_add_fuzzer(hex_${format} hex_mesh_fuzzer.cpp .${format})
+endforeach()

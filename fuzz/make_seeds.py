@@ -1,0 +1,146 @@
+#!/usr/bin/env python3
+# Copyright (c) 2026 the skelhex authors
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Writes the seed corpus of every fuzz target, fuzz/corpus/<target>/: a few tiny valid files
+of each format and layout the reader knows (run it after changing it)."""
+import os
+import shutil
+import struct
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TETRA_V = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
+TETRA_F = [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)]
+CUBE_V = [(x, y, z) for z in (0, 1) for y in (0, 1) for x in (0, 1)]
+HEX = (0, 1, 3, 2, 4, 5, 7, 6)  # CUBE_V in VTK hexahedron order
+
+
+def text(rows):
+    return "".join(r + "\n" for r in rows)
+
+
+def surface_seeds():
+    obj = text(["v %g %g %g" % p for p in TETRA_V] + ["f %d %d %d" % tuple(i + 1 for i in f)
+                                                      for f in TETRA_F])
+    obj_mixed = text(["# comment", "o tetra", "v 0 0 0", "v 1 0 0", "vt 0 0", "vn 0 0 1",
+                      "v 0 1 0 # third", "v +0 0 1e0", "f 1/1/1 3//1 2", "f -4 -3 -1",
+                      "f 1 4 3 3", "f 2 3 4"])
+    off = "OFF\n4 4 0\n" + text(["%g %g %g" % p for p in TETRA_V] +
+                                ["3 %d %d %d" % f for f in TETRA_F])
+    coff = "COFF 4 4 6 # counts on the header line\n" + text(
+        ["%g %g %g 255 0 0 255" % p for p in TETRA_V] + ["3 %d %d %d 1 2 3" % f for f in TETRA_F])
+    ply_head = ("ply\nformat %s 1.0\ncomment tetra\nelement vertex 4\nproperty float x\n"
+                "property float y\nproperty float z\nelement face 4\n"
+                "property list uchar int vertex_indices\nend_header\n")
+    ply_ascii = ply_head % "ascii" + text(["%g %g %g" % p for p in TETRA_V] +
+                                          ["3 %d %d %d" % f for f in TETRA_F])
+    ply_le = (ply_head % "binary_little_endian").encode()
+    ply_le += b"".join(struct.pack("<3f", *p) for p in TETRA_V)
+    ply_le += b"".join(struct.pack("<B3i", 3, *f) for f in TETRA_F)
+    ply_be = ("ply\nformat binary_big_endian 1.0\nelement vertex 4\nproperty double x\n"
+              "property double y\nproperty double z\nproperty uchar red\n"
+              "element face 4\nproperty list ushort uint vertex_index\nproperty short flags\n"
+              "element edge 1\nproperty int a\nend_header\n").encode()
+    ply_be += b"".join(struct.pack(">3dB", *p, 7) for p in TETRA_V)
+    ply_be += b"".join(struct.pack(">H3Ih", 3, *f, -1) for f in TETRA_F)
+    ply_be += struct.pack(">i", 5)
+    stl_ascii = "solid tetra\n"
+    for f in TETRA_F:
+        stl_ascii += "facet normal 0 0 0\nouter loop\n"
+        stl_ascii += "".join("vertex %g %g %g\n" % TETRA_V[i] for i in f)
+        stl_ascii += "endloop\nendfacet\n"
+    stl_ascii += "endsolid tetra\n"
+    stl_binary = b"tetra".ljust(80, b" ") + struct.pack("<I", len(TETRA_F))
+    for f in TETRA_F:
+        stl_binary += struct.pack("<12fH", 0, 0, 0, *[c for i in f for c in TETRA_V[i]], 0)
+    return {
+        "surface_obj": {"tetra.obj": obj, "mixed.obj": obj_mixed},
+        "surface_off": {"tetra.off": off, "colours.off": coff},
+        "surface_ply": {"ascii.ply": ply_ascii, "little_endian.ply": ply_le,
+                        "big_endian.ply": ply_be},
+        "surface_stl": {"ascii.stl": stl_ascii, "binary.stl": stl_binary},
+    }
+
+
+def skeleton_seeds():
+    skel = text(["ID Cx Cy Cz RADIUS #NEIGHBORS NEIGHBORS_LIST", "3",
+                 "0 0 0 0 0.5 1 1", "1 1 0 0 0.5 2 0 2", "2 2 0 0 0.25 1 1"])
+    skel_loose = text(["3", "", "5 0 0 0 1 1 7", "7 1 0 0 1 2 5 9", "9 +2 0 0 1e-1 1 7",
+                       "extra line"])
+    cg_starlab = text(["# D:3 NV:3 NE:4", "v 0 0 0 0.5", "v 1 0 0 0.5", "v 2 0 0 0.5",
+                       "e 1 2", "e 2 1", "e 2 3", "e 3 2"])
+    cg_cgogn = text(["# D:3 NV:3 NE:2", "v 0 0 0", "v 1 0 0", "v 2 0 0", "e 0 1", "e 1 2"])
+    cgr = text(["# D:3 NV:4 NE:3", "v 0 0 0 0.5", "v 1 0 0 0.5", "v 1 1 0 0.5",
+                "v 1 0 1 0.5", "e 0 1", "e 1 2", "e 1 3"])
+    obj = text(["# skeleton", "# r 0.5", "v 0 0 0", "# r 0.25", "v 1 0 0", "v 2 0 0 0.75",
+                "l 1 2 3"])
+    obj_relative = text(["v 0 0 0", "v 1 0 0", "v 2 0 0 1 1", "l 1/1 -2", "l -2 -1", "l 3",
+                         "f 1 2 3"])
+    return {
+        "skeleton_skel": {"line.skel": skel, "loose.skel": skel_loose},
+        "skeleton_cg": {"starlab.cg": cg_starlab, "cgogn.cg": cg_cgogn},
+        "skeleton_cgr": {"star.cgr": cgr},
+        "skeleton_obj": {"polyline.obj": obj, "relative.obj": obj_relative},
+    }
+
+
+def hex_seeds():
+    points = ["%g %g %g" % p for p in CUBE_V]
+    medit = text(["MeshVersionFormatted 1", "Dimension 3", "Vertices", "8"] +
+                 [p + " 0" for p in points] +
+                 ["Triangles", "1", "1 2 3 0", "Corners", "1", "1", "Unknown", "2", "1 2", "3 4",
+                  "Hexahedra", "1", " ".join(str(i + 1) for i in HEX) + " 7", "End"])
+    vtk = text(["# vtk DataFile Version 3.0", "cube", "ASCII", "DATASET UNSTRUCTURED_GRID",
+                "POINTS 8 double"] + points +
+               ["CELLS 2 13", "8 " + " ".join(map(str, HEX)), "3 0 1 2", "CELL_TYPES 2", "12", "5",
+                "CELL_DATA 2", "SCALARS a int 1", "LOOKUP_TABLE default", "1", "2"])
+    vtk51 = text(["# vtk DataFile Version 5.1", "voxel", "ASCII", "DATASET UNSTRUCTURED_GRID",
+                  "POINTS 8 float"] + points +
+                 ["CELLS 2 8", "OFFSETS vtktypeint64", "0 8", "CONNECTIVITY vtktypeint64",
+                  " ".join(str(i) for i in range(8)), "CELL_TYPES 1", "11"])
+    vtu = text([
+        '<?xml version="1.0"?>',
+        '<!-- one hex -->',
+        '<VTKFile type="UnstructuredGrid" version="0.1" byte_order="LittleEndian">',
+        '<UnstructuredGrid>', '<Piece NumberOfPoints="8" NumberOfCells="1">',
+        '<PointData><DataArray type="Float64" Name="w" format="ascii">1 2 3 4 5 6 7 8'
+        '</DataArray></PointData>',
+        '<Points><DataArray type="Float64" NumberOfComponents="3" format="ascii">'] + points + [
+        '</DataArray></Points>', '<Cells>',
+        '<DataArray type="Int64" Name="connectivity" format="ascii">' +
+        " ".join(map(str, HEX)) + '</DataArray>',
+        '<DataArray type="Int64" Name="offsets" format="ascii">8</DataArray>',
+        "<DataArray type='UInt8' Name='types' format='ascii'>12<InformationKey name='k'/>"
+        "</DataArray>",
+        '</Cells>', '</Piece>', '<Piece NumberOfPoints="0" NumberOfCells="0"/>',
+        '</UnstructuredGrid>', '</VTKFile>'])
+    tags = " ".join(str(i + 1) for i in HEX)
+    msh41 = text(["$MeshFormat", "4.1 0 8", "$EndMeshFormat", "$Entities", "0 0 0 1",
+                  "1 0 0 0 1 1 1 0 0", "$EndEntities", "$Nodes", "1 8 1 8", "3 1 0 8"] +
+                 [str(i + 1) for i in range(8)] + points +
+                 ["$EndNodes", "$Elements", "2 2 1 2", "2 1 3 1", "1 1 2 3 4", "3 1 5 1",
+                  "2 " + tags, "$EndElements"])
+    msh22 = text(["$MeshFormat", "2.2 0 8", "$EndMeshFormat", "$Nodes", "8"] +
+                 ["%d %s" % (i + 10, p) for i, p in enumerate(points)] +
+                 ["$EndNodes", "$Elements", "2", "1 15 2 0 1 10",
+                  "2 5 2 0 1 " + " ".join(str(i + 10) for i in HEX), "$EndElements",
+                  "$ElementData", "1", "\"a\"", "$EndElementData"])
+    return {
+        "hex_mesh": {"cube.mesh": medit},
+        "hex_vtk": {"classic.vtk": vtk, "offsets.vtk": vtk51},
+        "hex_vtu": {"cube.vtu": vtu},
+        "hex_msh": {"v41.msh": msh41, "v22.msh": msh22},
+    }
+
+
+def main():
+    corpus = os.path.join(HERE, "corpus")
+    shutil.rmtree(corpus, ignore_errors=True)
+    for seeds in (surface_seeds(), skeleton_seeds(), hex_seeds()):
+        for target, files in seeds.items():
+            os.makedirs(os.path.join(corpus, target))
+            for name, data in files.items():
+                with open(os.path.join(corpus, target, name), "wb") as f:
+                    f.write(data if isinstance(data, bytes) else data.encode())
+
+
+main()
