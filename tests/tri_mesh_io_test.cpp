@@ -11,6 +11,7 @@
 #include <iterator>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -254,6 +255,27 @@ TEST(TriMeshIo, parses_bytes_in_memory_as_the_file_of_that_name)
             << e.what();
     }
     EXPECT_THROW(parse_tri_mesh("OFF\n", "memory.xyz"), InputError);
+}
+
+TEST(TriMeshIo, rejects_an_ascii_ply_list_size_that_is_no_count)
+{
+    const std::string header = ply_header("ascii", "uchar int vertex_indices");
+    std::string vertices;
+    for (const Vec3& p : unit_cube().points) {
+        vertices += std::to_string(p.x()) + " " + std::to_string(p.y()) + " " +
+                    std::to_string(p.z()) + " 255 0.25\n";
+    }
+    const std::pair<std::string, std::string> cases[] = {
+        {"1e300", "1e+300"}, {"nan", "nan"}, {"2.5", "2.5"}, {"4294967296", "4294967296"}};
+    for (const auto& [size, shown] : cases) {
+        SCOPED_TRACE(size);
+        try {
+            parse_tri_mesh(header + vertices + size + " 0 1 2 0\n", "list.ply");
+            ADD_FAILURE() << "no InputError";
+        } catch (const InputError& e) {
+            EXPECT_EQ(std::string(e.what()), "list.ply:22: list size " + shown + " is not a count");
+        }
+    }
 }
 
 TEST(TriMeshIo, reads_obj_index_forms_and_negative_indices)

@@ -145,6 +145,14 @@ bool parse_integer(std::string_view token, long long& value)
     return ec == std::errc() && ptr == end && !token.empty();
 }
 
+/// Shortest text that reads back as v, e.g. "1e+300" rather than std::to_string's 300 digits.
+std::string number_text(double v)
+{
+    char buffer[32];
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, end);
+}
+
 /// Collects points and polygons, fan-triangulates, and checks indices once all is read.
 class MeshBuilder {
 public:
@@ -708,7 +716,11 @@ TriMeshRead read_ply(const std::string& file, std::string_view text)
                     continue;
                 }
                 const double n = source->value(property.count_type);
-                if (n < 0) fail(source->where(), "negative list size " + std::to_string(n));
+                if (n < 0) fail(source->where(), "negative list size " + number_text(n));
+                // ASCII holds any number here; one that is no count would overflow the loop.
+                if (!std::isfinite(n) || n != std::floor(n) || n > INT_MAX) {
+                    fail(source->where(), "list size " + number_text(n) + " is not a count");
+                }
                 const bool keep = is_face && i == indices;
                 if (keep) corners.clear();
                 for (long long k = 0; k < static_cast<long long>(n); ++k) {

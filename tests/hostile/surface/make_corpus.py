@@ -111,6 +111,12 @@ def main():
     write("face_with_two_vertices.obj", obj(CUBE_V, CUBE_F[:-1]) + "f 3 4\n")
     write("flat.obj", obj([(0, 0, 0), (1, 0, 0), (0, 1, 0)], [(0, 1, 2), (0, 2, 1)]))
 
+    # Found by fuzzing: inputs that once crashed a reader or made it undefined.
+    tetra_ply = ("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                 "property float z\nelement face 4\nproperty list uchar int vertex_indices\n"
+                 "end_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n")
+    write("list_size_not_a_count.ply", tetra_ply + "3 0 2 1\n3 0 1 3\n1e300 2\n3 1 2 3\n")
+
     expect = {
         "empty.obj": "empty file",
         "truncated_binary.stl": "truncated",
@@ -128,6 +134,7 @@ def main():
         "only_degenerate.off": "degenerate",
         "face_with_two_vertices.obj": "2 vertices",
         "flat.obj": "no volume",
+        "list_size_not_a_count.ply": "list_size_not_a_count.ply:16: list size 1e+300 is not a count",
     }
     write("EXPECT", "".join("%s\t%s\n" % kv for kv in sorted(expect.items())))
 
