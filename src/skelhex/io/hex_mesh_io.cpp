@@ -537,11 +537,12 @@ VtkCells read_vtk_classic_cells(Scanner& in, int n_cells, int n_points)
     long long used = 0;
     for (int c = 0; c < n_cells; ++c) {
         const long long k = in.integer("the number of points of a cell");
-        used += 1 + k;
-        if (k < 0 || used > size) {
+        // Compared before adding: 1 + k may not fit a long long.
+        if (k < 0 || k >= size - used) {
             in.fail("cell " + std::to_string(c) + " has " + std::to_string(k) +
                     " points, more than CELLS size " + std::to_string(size) + " allows");
         }
+        used += 1 + k;
         for (long long i = 0; i < k; ++i) {
             const long long id = in.integer("a point id");
             if (id < 0 || id >= n_points) {
