@@ -3,7 +3,7 @@
 # errors and runs every test, then builds again with AddressSanitizer + UBSan (warnings not
 # errors there: GCC 12 sees a false maybe-uninitialized in CGAL's headers) and runs the tests
 # again (all but the end-to-end models, and those of them labelled sanitized: real models meshed
-# end to end under the sanitizers).
+# end to end under the sanitizers), then fuzzes every reader for a few seconds on its seed corpus.
 # With the environment variable CI set, a missing checker, Python module or data folder fails
 # the tests that need it instead of skipping them.
 set -euo pipefail
@@ -17,6 +17,10 @@ ctest --test-dir build --output-on-failure -j "$jobs"
 
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKELHEX_SANITIZE=ON
 cmake --build build-asan -j "$jobs"
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE models
-ctest --test-dir build-asan --output-on-failure -j "$jobs" -L sanitized
+(
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE models
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -L sanitized
+)
+
+./scripts/fuzz.sh 3

@@ -146,6 +146,14 @@ bool parse_integer(std::string_view token, long long& value)
     return ec == std::errc() && ptr == end && !token.empty();
 }
 
+/// Shortest text that reads back as v, e.g. "1e+300" rather than std::to_string's 300 digits.
+std::string number_text(double v)
+{
+    char buffer[32];
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+    return std::string(buffer, end);
+}
+
 /// Collects points and polygons, fan-triangulates, and checks indices once all is read.
 class MeshBuilder {
 public:
@@ -709,7 +717,11 @@ TriMeshRead read_ply(const std::string& file, std::string_view text)
                     continue;
                 }
                 const double n = source->value(property.count_type);
-                if (n < 0) fail(source->where(), "negative list size " + std::to_string(n));
+                if (n < 0) fail(source->where(), "negative list size " + number_text(n));
+                // ASCII holds any number here; one that is no count would overflow the loop.
+                if (!std::isfinite(n) || n != std::floor(n) || n > INT_MAX) {
+                    fail(source->where(), "list size " + number_text(n) + " is not a count");
+                }
                 const bool keep = is_face && i == indices;
                 if (keep) corners.clear();
                 for (long long k = 0; k < static_cast<long long>(n); ++k) {
@@ -957,23 +969,35 @@ std::string stl_bytes(const TriMesh& mesh)
     return out;
 }
 
-}  // namespace
-
-TriMeshRead read_tri_mesh(const std::filesystem::path& path)
+/// The lower-case extension of a surface file; throws InputError for one that is not read.
+std::string surface_extension(const std::filesystem::path& path)
 {
-    check_can_read(path);
-    const std::string file = path.string();
     const std::string ext = lower_extension(path);
     if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl") {
-        throw InputError(file + ": unsupported surface format '" + ext +
+        throw InputError(path.string() + ": unsupported surface format '" + ext +
                          "' (use .obj, .off, .ply or .stl)");
     }
-    const std::string data = read_whole_file(path);
+    return ext;
+}
+
+}  // namespace
+
+TriMeshRead parse_tri_mesh(std::string_view data, const std::filesystem::path& name)
+{
+    const std::string file = name.string();
+    const std::string ext = surface_extension(name);
     if (data.empty()) fail(file, "empty file");
     if (ext == ".obj") return read_obj(file, data);
     if (ext == ".off") return read_off(file, data);
     if (ext == ".ply") return read_ply(file, data);
     return read_stl(file, data);
+}
+
+TriMeshRead read_tri_mesh(const std::filesystem::path& path)
+{
+    check_can_read(path);
+    surface_extension(path);
+    return parse_tri_mesh(read_whole_file(path), path);
 }
 
 void write_tri_mesh(const std::filesystem::path& path, const TriMesh& mesh)
