@@ -193,7 +193,7 @@ TEST(CliContract, a_cube_is_meshed_but_fails_the_distance_gate)
     EXPECT_NE(test::text_lines(run.out).back(), "valid");
 }
 
-TEST(CliContract, the_min_sj_gate_counts_the_hexes_at_or_below_it)
+TEST(CliContract, the_min_sj_gate_counts_the_hexes_at_or_below_it_and_passes_below_the_minimum)
 {
     const fs::path dir = test::temp_dir();
     const fs::path out = dir / "out.mesh";
@@ -207,6 +207,16 @@ TEST(CliContract, the_min_sj_gate_counts_the_hexes_at_or_below_it)
     const std::string expected = out.string() + " was written, but " + std::to_string(n_at_or_below) +
                                  " hexes have scaled Jacobian <= 0.800";
     EXPECT_NE(run.err.find(expected), std::string::npos) << run.err;
+
+    // Below the mesh's minimum the gate passes.
+    const double min_sj = *std::min_element(sj.begin(), sj.end());
+    ASSERT_GT(min_sj, 0.5);
+    fs::remove(out);
+    const test::CliResult below =
+        test::run_cli("-q mesh " + test::quoted(example_surface) + " " +
+                      test::quoted(example_skeleton) + " -o " + test::quoted(out) + " --min-sj 0.5");
+    EXPECT_EQ(below.exit_code, 0) << below.err;
+    EXPECT_TRUE(fs::exists(out));
 }
 
 }  // namespace
