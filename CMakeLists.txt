@@ -8,6 +8,7 @@ option(SKELHEX_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" OF
 option(SKELHEX_BUILD_EXAMPLES "Build the program that generates examples/" ${PROJECT_IS_TOP_LEVEL})
 option(SKELHEX_WERROR "Treat warnings as errors" OFF)
 option(SKELHEX_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SKELHEX_FUZZ "Build only the libFuzzer targets of the readers (clang)" OFF)
 # The module cannot be loaded into an interpreter that is not sanitized itself.
 if(PROJECT_IS_TOP_LEVEL AND NOT SKELHEX_SANITIZE)
   set(python_default ON)
@@ -36,6 +37,11 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL 5.5 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(TBB REQUIRED)
+
+if(SKELHEX_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 add_subdirectory(src)
 if(SKELHEX_BUILD_CLI)

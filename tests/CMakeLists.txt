@@ -14,6 +14,9 @@ add_executable(skelhex_tests
   hostile_input_test.cpp
   skeleton_io_test.cpp
   skeleton_check_test.cpp
+  skeleton_scale_test.cpp
+  cli_contract_test.cpp
+  perturbed_skeleton_test.cpp
   split_levels_test.cpp
   pillow_test.cpp
   pipeline_retry_test.cpp
@@ -113,7 +116,7 @@ add_test(NAME install.find_package_consumer
           ${CMAKE_CXX_COMPILER} "${CMAKE_BUILD_TYPE}" $<IF:$<BOOL:${SKELHEX_SANITIZE}>,sanitize,plain>
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_consumer
           ${installed_python})
-set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)
+set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600 LABELS install)
 
 # The README's library example is the consumer's source, so that it compiles as written.
 add_test(NAME readme.library_example_compiles

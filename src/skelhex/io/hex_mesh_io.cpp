@@ -19,6 +19,7 @@
 
 #include "skelhex/core/error.h"
 #include "skelhex/io/atomic_file.h"
+#include "skelhex/io/input_file.h"
 
 namespace skelhex {
 
@@ -537,11 +538,12 @@ VtkCells read_vtk_classic_cells(Scanner& in, int n_cells, int n_points)
     long long used = 0;
     for (int c = 0; c < n_cells; ++c) {
         const long long k = in.integer("the number of points of a cell");
-        used += 1 + k;
-        if (k < 0 || used > size) {
+        // Compared before adding: 1 + k may not fit a long long.
+        if (k < 0 || k >= size - used) {
             in.fail("cell " + std::to_string(c) + " has " + std::to_string(k) +
                     " points, more than CELLS size " + std::to_string(size) + " allows");
         }
+        used += 1 + k;
         for (long long i = 0; i < k; ++i) {
             const long long id = in.integer("a point id");
             if (id < 0 || id >= n_points) {
@@ -1515,6 +1517,18 @@ Format output_format(const fs::path& path)
     return *format;
 }
 
+/// The format of a hex mesh file; throws IoError for an extension that is not read.
+Format input_format(const fs::path& path)
+{
+    const std::optional<Format> format = format_of(path);
+    if (!format) {
+        throw IoError("cannot read " + path.string() + ": unknown hex mesh extension '" +
+                      path.extension().string() +
+                      "' (supported: " + std::string(supported_extensions) + ")");
+    }
+    return *format;
+}
+
 }  // namespace
 
 void check_hex_mesh_output(const std::filesystem::path& path)
@@ -1564,17 +1578,11 @@ void write_hex_mesh(const std::filesystem::path& path,
     });
 }
 
-HexMesh read_hex_mesh(const std::filesystem::path& path)
+HexMesh parse_hex_mesh(std::string_view data, const std::filesystem::path& name)
 {
-    const std::optional<Format> format = format_of(path);
-    if (!format) {
-        throw IoError("cannot read " + path.string() + ": unknown hex mesh extension '" +
-                      path.extension().string() +
-                      "' (supported: " + std::string(supported_extensions) + ")");
-    }
-    const std::string data = read_file(path);
-    const Source src{data, path.string()};
-    switch (*format) {
+    const Format format = input_format(name);
+    const Source src{data, name.string()};
+    switch (format) {
         case Format::medit:
             return read_medit(src);
         case Format::vtk:
@@ -1585,6 +1593,13 @@ HexMesh read_hex_mesh(const std::filesystem::path& path)
             return read_gmsh(src);
     }
     return {};
+}
+
+HexMesh read_hex_mesh(const std::filesystem::path& path)
+{
+    check_can_read(path);
+    input_format(path);
+    return parse_hex_mesh(read_file(path), path);
 }
 
 }  // namespace skelhex
