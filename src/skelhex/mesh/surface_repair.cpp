@@ -64,6 +64,8 @@ private:
     std::vector<int> parent_;
 };
 
+constexpr double max_coordinate = 1e150;
+
 bool is_finite(const Vec3& p)
 {
     return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z());
@@ -146,6 +148,11 @@ void check_input(const TriMesh& mesh)
     for (int i = 0; i < n; ++i) {
         if (!is_finite(mesh.points[i])) {
             throw InputError("surface point " + std::to_string(i) + " has a non-finite coordinate");
+        }
+        // Squared distances and the points made to fill holes stay finite below this.
+        if (mesh.points[i].cwiseAbs().maxCoeff() > max_coordinate) {
+            throw InputError("surface point " + std::to_string(i) +
+                             " has a coordinate beyond +-1e150 (its geometry would overflow)");
         }
     }
     for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {

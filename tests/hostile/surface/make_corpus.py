@@ -117,6 +117,18 @@ def main():
                  "end_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n")
     write("list_size_not_a_count.ply", tetra_ply + "3 0 2 1\n3 0 1 3\n1e300 2\n3 1 2 3\n")
 
+    # A fuzzed OBJ (junk lines are skipped) with a point at 1e308: filling its holes overflowed
+    # to infinite points, on which CGAL's exact predicates raised a floating-point exception.
+    write("huge_coordinate.obj", bytes.fromhex(
+        "762030203220300a762031203020300aff0900ffffffff36ffffffffffffffffffffffff"
+        "ffffffffffffffffffffffffffffff762030203120300a76203731203120300a7633ffff"
+        "20ffffffff0100000000000000ffffffffffff762030203120300a76203733203120300a"
+        "762033203020310a762031203020310a762030203120300a762030316533303820312030"
+        "0a762039203920320a662032203320340a662035203620380a662836203720380a662031"
+        "203220350a662032203620350a663720203320b40a20380a663120203520330a66242033"
+        "203520370a20662032203420360a662031203220320a"
+    ))
+
     expect = {
         "empty.obj": "empty file",
         "truncated_binary.stl": "truncated",
@@ -134,6 +146,7 @@ def main():
         "only_degenerate.off": "degenerate",
         "face_with_two_vertices.obj": "2 vertices",
         "flat.obj": "no volume",
+        "huge_coordinate.obj": "surface point 7 has a coordinate beyond +-1e150",
         "list_size_not_a_count.ply": "list_size_not_a_count.ply:16: list size 1e+300 is not a count",
     }
     write("EXPECT", "".join("%s\t%s\n" % kv for kv in sorted(expect.items())))
