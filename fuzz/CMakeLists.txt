@@ -39,3 +39,13 @@ endforeach()
 foreach(format mesh vtk vtu msh)
   skelhex_add_fuzzer(hex_${format} hex_mesh_fuzzer.cpp .${format})
 endforeach()
+
+# The surface repair on every surface the OBJ reader accepts (CGAL's polygon mesh processing).
+add_library(skelhex_fuzz_repair STATIC
+  ${PROJECT_SOURCE_DIR}/src/skelhex/core/assert.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/mesh/surface_repair.cpp
+)
+target_link_libraries(skelhex_fuzz_repair PUBLIC skelhex_fuzz_readers CGAL::CGAL)
+skelhex_set_warnings(skelhex_fuzz_repair)
+skelhex_add_fuzzer(surface_repair surface_repair_fuzzer.cpp .obj)
+target_link_libraries(fuzz_surface_repair PRIVATE skelhex_fuzz_repair)

@@ -58,7 +58,19 @@ def surface_seeds():
         "surface_ply": {"ascii.ply": ply_ascii, "little_endian.ply": ply_le,
                         "big_endian.ply": ply_be},
         "surface_stl": {"ascii.stl": stl_ascii, "binary.stl": stl_binary},
+        "surface_repair": {"tetra.obj": obj, "defects.obj": repair_seed()},
     }
+
+
+def repair_seed():
+    """A cube with what the repair mends: a missing triangle, a flipped one, a degenerate one
+    and an unused point."""
+    faces = [(0, 2, 1), (1, 2, 3), (4, 5, 6), (5, 7, 6), (0, 1, 4), (1, 5, 4),
+             (2, 6, 3), (3, 6, 7), (0, 4, 2), (2, 4, 6), (1, 3, 5)]
+    faces[3] = (5, 6, 7)
+    faces.append((0, 1, 1))
+    return text(["v %g %g %g" % p for p in CUBE_V + [(9, 9, 9)]] +
+                ["f %d %d %d" % tuple(i + 1 for i in f) for f in faces])
 
 
 def skeleton_seeds():

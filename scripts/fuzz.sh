@@ -6,6 +6,8 @@
 # $SKELHEX_FUZZ_BUILD/artifacts/ and makes the script fail once every target has run.
 #
 #   scripts/fuzz.sh [SECONDS_PER_TARGET] [TARGET ...]     targets: the folders of fuzz/corpus/
+#   Without targets, every reader is fuzzed; surface_repair (the repair of every surface the OBJ
+#   reader accepts, whose CGAL build takes minutes) runs only when named.
 #   SKELHEX_FUZZ_RUNS=N   also stop each target after N executions
 #   SKELHEX_FUZZ_BUILD    build folder (default build-fuzz)
 set -euo pipefail
@@ -17,7 +19,9 @@ jobs=$(nproc)
 
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  for dir in fuzz/corpus/*/; do targets+=("$(basename "$dir")"); done
+  for dir in fuzz/corpus/*/; do
+    [ "$(basename "$dir")" = surface_repair ] || targets+=("$(basename "$dir")")
+  done
 fi
 
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKELHEX_FUZZ=ON \
