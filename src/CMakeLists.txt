@@ -33,6 +33,7 @@ add_library(skelhex
   skelhex/stages/pillow.cpp
   skelhex/stages/prepare_skeleton.cpp
   skelhex/stages/project_to_surface.cpp
+  skelhex/stages/refine_fitted.cpp
   skelhex/stages/refine_structure.cpp
   skelhex/stages/resample_skeleton.cpp
   skelhex/stages/smooth_interior.cpp

@@ -11,6 +11,7 @@
 #include "skelhex/mesh/surface_distance.h"
 #include "skelhex/mesh/surface_index.h"
 #include "skelhex/quality/hex_quality.h"
+#include "skelhex/stages/refine_fitted.h"
 #include "skelhex/stages/refine_structure.h"
 #include "skelhex/stages/smooth_interior.h"
 
@@ -52,6 +53,15 @@ std::string cat(const T&... parts)
     return s.str();
 }
 
+void untangle_and_optimise(const HexMesh& start,
+                           const std::vector<bool>& locked,
+                           const std::vector<bool>& on_surface,
+                           const TriMesh& surface,
+                           const SurfaceIndex& index,
+                           const PipelineOptions& options,
+                           PipelineResult& r,
+                           StageClock* clock);
+
 /// The stages from the projection of the gridded structure to the optimisation, into r.
 void mesh_from_projection(const TubularStructure& gridded,
                           const TriMesh& surface,
@@ -84,7 +94,22 @@ void mesh_from_projection(const TubularStructure& gridded,
         r.pillowed = {r.smoothed, {}, std::vector<int>(r.smoothed.points.size(), no_index)};
     }
 
-    const HexMesh& start = r.pillowed.mesh;
+    const std::vector<bool> nothing_locked(r.pillowed.mesh.points.size(), false);
+    untangle_and_optimise(r.pillowed.mesh, nothing_locked, on_surface, surface, index, options, r,
+                          clock);
+}
+
+/// The untangling and the optimisation of `start`, whose points flagged `on_surface` stay on
+/// the surface and those flagged `locked` where they are, into r.untangled and r.optimized.
+void untangle_and_optimise(const HexMesh& start,
+                           const std::vector<bool>& locked,
+                           const std::vector<bool>& on_surface,
+                           const TriMesh& surface,
+                           const SurfaceIndex& index,
+                           const PipelineOptions& options,
+                           PipelineResult& r,
+                           StageClock* clock)
+{
     SurfaceAttraction attraction;
     attraction.on_surface = on_surface;
     attraction.closest_on_surface = [&index](const Vec3& p) {
@@ -95,16 +120,14 @@ void mesh_from_projection(const TubularStructure& gridded,
     for (const auto& t : surface.triangles)
         attraction.coverage_samples.push_back(
             (surface.points[t[0]] + surface.points[t[1]] + surface.points[t[2]]) / 3);
-    const std::vector<bool> nothing_locked(start.points.size(), false);
-    r.untangled =
-        untangle(start, nothing_locked, mean_edge_lengths(start), attraction, options.untangle);
+    r.untangled = untangle(start, locked, mean_edge_lengths(start), attraction, options.untangle);
     const UntangleStats& us = r.untangled.stats;
     report(clock, "untangling",
            cat(us.n_inverted_before, " -> ", us.n_inverted_after, " inverted, min SJ ",
                us.min_sj_after, ", ", us.n_released_points, " surface points released (up to ",
                us.max_surface_distance_rel, " h off)"));
 
-    r.optimized = raise_worst(r.untangled.mesh, nothing_locked, attraction, options.raise_worst);
+    r.optimized = raise_worst(r.untangled.mesh, locked, attraction, options.raise_worst);
     const RaiseWorstStats& rs = r.optimized.stats;
     report(
         clock, "optimisation",
@@ -257,9 +280,25 @@ PipelineResult run_pipeline(const TriMesh& surface,
                                               skeleton_cycles(r.input_skeleton), " cycles"));
     }
 
-    mesh_from_skeleton(surface, index, options, r, &clock);
+    PipelineOptions fitting = options;
+    fitting.level = std::min(options.level, options.fitted_level);
+    mesh_from_skeleton(surface, index, fitting, r, &clock);
     if (r.skeleton_was_extracted)
-        retry_with_smoothed_paths(surface, index, options, cleaned, r, clock);
+        retry_with_smoothed_paths(surface, index, fitting, cleaned, r, clock);
+    if (options.level > fitting.level) {
+        r.refined = refine_fitted(r.optimized.mesh, index, options.level - fitting.level);
+        const RefinedMesh::Stats& fs = r.refined.stats;
+        clock.done("refinement",
+                   cat(fs.n_levels, " levels: ", r.refined.mesh.hexes.size(), " hexes, ",
+                       fs.n_moved_points, " boundary points moved onto the surface (up to ",
+                       fs.max_move_rel, " h), ", fs.n_inverted, " inverted, ", fs.n_damaged,
+                       " below the fitted minimum SJ"));
+        std::vector<bool> locked(r.refined.is_free.size());
+        std::transform(r.refined.is_free.begin(), r.refined.is_free.end(), locked.begin(),
+                       [](bool free) { return !free; });
+        untangle_and_optimise(r.refined.mesh, locked, r.refined.on_surface, surface, index,
+                              options, r, &clock);
+    }
     r.quality = evaluate_quality(r.optimized.mesh, surface, index, options.report_distance);
     clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));
     return r;

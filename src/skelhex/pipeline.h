@@ -19,6 +19,7 @@
 #include "skelhex/stages/prepare_skeleton.h"
 #include "skelhex/stages/project_to_surface.h"
 #include "skelhex/stages/raise_worst.h"
+#include "skelhex/stages/refine_fitted.h"
 #include "skelhex/stages/untangle.h"
 
 namespace skelhex {
@@ -29,6 +30,10 @@ struct PipelineOptions {
     PrepareSkeletonOptions skeleton;
     TubularStructureOptions structure;
     int level = 2;  ///< uniform 2x2x2 splits of the coarse structure
+    /// Levels above this one refine the mesh fitted at it (refine_fitted), which keeps its
+    /// quality and fit; gridding finer and projecting from scratch folds quads over small
+    /// features that the untangler then frees only by releasing the boundary from the surface.
+    int fitted_level = 2;
     /// Resolution scaling (paper Sec. 5): cones on tapering terminal branches, which are then
     /// split less; `level` is kept where the shape is thickest.
     bool resolution_scaling = true;
@@ -80,7 +85,8 @@ struct PipelineResult {
     HexMesh smoothed;
     PillowResult pillowed;
     UntangleResult untangled;
-    RaiseWorstResult optimized;
+    RaiseWorstResult optimized;  ///< of the refined mesh, when level > fitted_level
+    RefinedMesh refined;         ///< the optimised fitted mesh refined, when level > fitted_level
     int n_retries = 0;      ///< times the projection and what follows it were run again
     QualityReport quality;  ///< of optimized.mesh, the final mesh
     std::vector<StageReport> stages;

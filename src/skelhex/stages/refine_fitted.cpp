@@ -1,0 +1,81 @@
+// Copyright (c) 2026 the skelhex authors
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "skelhex/stages/refine_fitted.h"
+
+#include <algorithm>
+
+#include "skelhex/core/parallel.h"
+#include "skelhex/mesh/hex_topology.h"
+#include "skelhex/mesh/surface_index.h"
+#include "skelhex/quality/hex_quality.h"
+#include "skelhex/stages/refine_structure.h"
+
+namespace skelhex {
+namespace {
+
+/// Every hex split 2 x 2 x 2, the input's points keeping their indices.
+HexMesh split_every_hex(const HexMesh& mesh)
+{
+    TubularStructure structure;
+    structure.mesh = mesh;
+    structure.labels.assign(mesh.hexes.size(), HexLabel{});
+    structure.point_origin = mesh.points;
+    return refine_structure(structure, 1).mesh;
+}
+
+std::vector<bool> boundary_points(const HexMesh& mesh)
+{
+    std::vector<bool> on_boundary(mesh.points.size(), false);
+    for (const BoundaryQuad& quad : build_topology(mesh).boundary) {
+        for (int v : quad.corners) on_boundary[v] = true;
+    }
+    return on_boundary;
+}
+
+}  // namespace
+
+RefinedMesh refine_fitted(const HexMesh& mesh,
+                          const SurfaceIndex& index,
+                          int levels,
+                          const RefineFittedOptions& options)
+{
+    const std::vector<double> input_sj = scaled_jacobians(mesh);
+    const double input_min =
+        input_sj.empty() ? 0 : *std::min_element(input_sj.begin(), input_sj.end());
+    RefinedMesh result{mesh, boundary_points(mesh), {}, {}};
+    for (int level = 0; level < levels; ++level) {
+        const size_t n_old = result.mesh.points.size();
+        result.mesh = split_every_hex(result.mesh);
+        result.on_surface = boundary_points(result.mesh);
+        const std::vector<double> edge = mean_edge_lengths(result.mesh);
+        const size_t n_new = result.mesh.points.size() - n_old;
+        std::vector<double> move(n_new, 0);
+        parallel_for(n_new, [&](size_t begin, size_t end) {
+            for (size_t i = begin; i < end; ++i) {
+                const size_t v = n_old + i;
+                if (!result.on_surface[v]) continue;
+                const Vec3 foot = index.closest_point(result.mesh.points[v]).point;
+                move[i] = (foot - result.mesh.points[v]).norm() / edge[v];
+                result.mesh.points[v] = foot;
+            }
+        });
+        result.stats.n_moved_points += static_cast<int>(
+            std::count_if(result.on_surface.begin() + static_cast<long>(n_old),
+                          result.on_surface.end(), [](bool b) { return b; }));
+        for (double m : move) result.stats.max_move_rel = std::max(result.stats.max_move_rel, m);
+        ++result.stats.n_levels;
+    }
+    const std::vector<double> sj = scaled_jacobians(result.mesh);
+    result.stats.n_inverted =
+        static_cast<int>(std::count_if(sj.begin(), sj.end(), [](double q) { return q <= 0; }));
+    std::vector<bool> damaged(result.mesh.points.size(), false);
+    for (size_t h = 0; h < sj.size(); ++h) {
+        if (sj[h] >= input_min) continue;
+        ++result.stats.n_damaged;
+        for (int v : result.mesh.hexes[h]) damaged[v] = true;
+    }
+    result.is_free = grow_by_rings(result.mesh, std::move(damaged), options.free_rings);
+    return result;
+}
+
+}  // namespace skelhex
