@@ -291,7 +291,7 @@ PipelineResult run_pipeline(const TriMesh& surface,
         clock.done("refinement",
                    cat(fs.n_levels, " levels: ", r.refined.mesh.hexes.size(), " hexes, ",
                        fs.n_moved_points, " boundary points moved onto the surface (up to ",
-                       fs.max_move_rel, " h), ", fs.n_inverted, " inverted, ", fs.n_damaged,
+                       fs.max_move_rel, " h, ", fs.n_short_moves, " stopped short), ", fs.n_inverted, " inverted, ", fs.n_damaged,
                        " below the fitted minimum SJ"));
         std::vector<bool> locked(r.refined.is_free.size());
         std::transform(r.refined.is_free.begin(), r.refined.is_free.end(), locked.begin(),

@@ -43,26 +43,34 @@ RefinedMesh refine_fitted(const HexMesh& mesh,
     const double input_min =
         input_sj.empty() ? 0 : *std::min_element(input_sj.begin(), input_sj.end());
     RefinedMesh result{mesh, boundary_points(mesh), {}, {}};
+    std::vector<bool> stopped_short(mesh.points.size(), false);
     for (int level = 0; level < levels; ++level) {
         const size_t n_old = result.mesh.points.size();
         result.mesh = split_every_hex(result.mesh);
         result.on_surface = boundary_points(result.mesh);
-        const std::vector<double> edge = mean_edge_lengths(result.mesh);
+        stopped_short.resize(result.mesh.points.size(), false);
+        const std::vector<double> edge = shortest_edge_lengths(result.mesh);
         const size_t n_new = result.mesh.points.size() - n_old;
         std::vector<double> move(n_new, 0);
         parallel_for(n_new, [&](size_t begin, size_t end) {
             for (size_t i = begin; i < end; ++i) {
                 const size_t v = n_old + i;
                 if (!result.on_surface[v]) continue;
-                const Vec3 foot = index.closest_point(result.mesh.points[v]).point;
-                move[i] = (foot - result.mesh.points[v]).norm() / edge[v];
-                result.mesh.points[v] = foot;
+                Vec3& p = result.mesh.points[v];
+                const Vec3 to_foot = index.closest_point(p).point - p;
+                move[i] = to_foot.norm() / edge[v];
+                p += std::min(1.0, options.max_move / move[i]) * to_foot;
             }
         });
         result.stats.n_moved_points += static_cast<int>(
             std::count_if(result.on_surface.begin() + static_cast<long>(n_old),
                           result.on_surface.end(), [](bool b) { return b; }));
-        for (double m : move) result.stats.max_move_rel = std::max(result.stats.max_move_rel, m);
+        for (size_t i = 0; i < n_new; ++i) {
+            result.stats.max_move_rel = std::max(result.stats.max_move_rel, move[i]);
+            if (move[i] <= options.max_move) continue;
+            ++result.stats.n_short_moves;
+            stopped_short[n_old + i] = true;
+        }
         ++result.stats.n_levels;
     }
     const std::vector<double> sj = scaled_jacobians(result.mesh);
@@ -75,6 +83,11 @@ RefinedMesh refine_fitted(const HexMesh& mesh,
         for (int v : result.mesh.hexes[h]) damaged[v] = true;
     }
     result.is_free = grow_by_rings(result.mesh, std::move(damaged), options.free_rings);
+    for (size_t v = 0; v < stopped_short.size(); ++v) {
+        if (!stopped_short[v]) continue;
+        result.on_surface[v] = false;
+        result.is_free[v] = false;
+    }
     return result;
 }
 

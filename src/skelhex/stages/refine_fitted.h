@@ -16,19 +16,28 @@ class SurfaceIndex;
 /// surface. A fine mesh made so keeps the fit and the quality of the fitted one, where
 /// projecting a fine grid from scratch folds many more quads over small features.
 struct RefineFittedOptions {
+    /// A new boundary point moves at most this fraction of the shortest edge at it (the
+    /// pillow layer's thickness, mostly) toward its closest point: where a fitted quad bridges
+    /// a crease, the closest point lies in the crease, and going all the way there inverts the
+    /// hexes under the point.
+    double max_move = 0.5;
     int free_rings = 3;  ///< rings of hexes around the damaged ones whose points are free
 };
 
 struct RefinedMesh {
     HexMesh mesh;                 ///< the input's points first (same indices)
-    std::vector<bool> on_surface;  ///< per point: on the boundary of the refined mesh
+    /// Per point: on the boundary of the refined mesh and on the surface (not stopped short).
+    std::vector<bool> on_surface;
     /// Per point: within `free_rings` of a hex that the moves left below the input's smallest
-    /// scaled Jacobian, so that mending them moves these points only.
+    /// scaled Jacobian, so that mending them moves these points only; a point stopped short
+    /// stays where it is, between the fitted boundary and the surface.
     std::vector<bool> is_free;
     struct Stats {
         int n_levels = 0;
         int n_moved_points = 0;        ///< new boundary points moved onto the surface
-        double max_move_rel = 0;       ///< the largest move over the mean edge length at the point
+        int n_short_moves = 0;         ///< of them, those stopped short of it by max_move
+        double max_move_rel = 0;       ///< the largest distance to the closest point, over the
+                                       ///< shortest edge at the point
         int n_inverted = 0;            ///< hexes with a scaled Jacobian <= 0 after the moves
         int n_damaged = 0;             ///< hexes below the input's smallest scaled Jacobian
     } stats;
