@@ -19,6 +19,7 @@ add_executable(skelhex_tests
   pipeline_retry_test.cpp
   project_to_surface_test.cpp
   raise_worst_test.cpp
+  refine_fitted_test.cpp
   resolution_scaling_test.cpp
   prepare_skeleton_test.cpp
   surface_repair_test.cpp

@@ -55,6 +55,8 @@ def main():
     command = [skelhex, "mesh", surface] + ([skeleton] if skeleton else []) + ["-o", mesh, "--stats", stats]
     if row["variant"] == "no-scaling":
         command.append("--no-resolution-scaling")
+    if row["variant"] == "level3":
+        command += ["-l", "3"]
     if run(command) != 0:
         print("FAILED: skelhex mesh")
         return 1

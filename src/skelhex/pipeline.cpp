@@ -54,7 +54,8 @@ std::string cat(const T&... parts)
 }
 
 void untangle_and_optimise(const HexMesh& start,
-                           const std::vector<bool>& locked,
+                           const std::vector<bool>& untangle_locked,
+                           const std::vector<bool>& optimise_locked,
                            const std::vector<bool>& on_surface,
                            const TriMesh& surface,
                            const SurfaceIndex& index,
@@ -95,14 +96,15 @@ void mesh_from_projection(const TubularStructure& gridded,
     }
 
     const std::vector<bool> nothing_locked(r.pillowed.mesh.points.size(), false);
-    untangle_and_optimise(r.pillowed.mesh, nothing_locked, on_surface, surface, index, options, r,
-                          clock);
+    untangle_and_optimise(r.pillowed.mesh, nothing_locked, nothing_locked, on_surface, surface,
+                          index, options, r, clock);
 }
 
 /// The untangling and the optimisation of `start`, whose points flagged `on_surface` stay on
-/// the surface and those flagged `locked` where they are, into r.untangled and r.optimized.
+/// the surface and those flagged locked where they are, into r.untangled and r.optimized.
 void untangle_and_optimise(const HexMesh& start,
-                           const std::vector<bool>& locked,
+                           const std::vector<bool>& untangle_locked,
+                           const std::vector<bool>& optimise_locked,
                            const std::vector<bool>& on_surface,
                            const TriMesh& surface,
                            const SurfaceIndex& index,
@@ -120,14 +122,16 @@ void untangle_and_optimise(const HexMesh& start,
     for (const auto& t : surface.triangles)
         attraction.coverage_samples.push_back(
             (surface.points[t[0]] + surface.points[t[1]] + surface.points[t[2]]) / 3);
-    r.untangled = untangle(start, locked, mean_edge_lengths(start), attraction, options.untangle);
+    r.untangled =
+        untangle(start, untangle_locked, mean_edge_lengths(start), attraction, options.untangle);
     const UntangleStats& us = r.untangled.stats;
     report(clock, "untangling",
            cat(us.n_inverted_before, " -> ", us.n_inverted_after, " inverted, min SJ ",
                us.min_sj_after, ", ", us.n_released_points, " surface points released (up to ",
                us.max_surface_distance_rel, " h off)"));
 
-    r.optimized = raise_worst(r.untangled.mesh, locked, attraction, options.raise_worst);
+    r.optimized =
+        raise_worst(r.untangled.mesh, optimise_locked, attraction, options.raise_worst);
     const RaiseWorstStats& rs = r.optimized.stats;
     report(
         clock, "optimisation",
@@ -293,11 +297,14 @@ PipelineResult run_pipeline(const TriMesh& surface,
                        fs.n_moved_points, " boundary points moved onto the surface (up to ",
                        fs.max_move_rel, " h, ", fs.n_short_moves, " stopped short), ", fs.n_inverted, " inverted, ", fs.n_damaged,
                        " below the fitted minimum SJ"));
-        std::vector<bool> locked(r.refined.is_free.size());
-        std::transform(r.refined.is_free.begin(), r.refined.is_free.end(), locked.begin(),
-                       [](bool free) { return !free; });
-        untangle_and_optimise(r.refined.mesh, locked, r.refined.on_surface, surface, index,
-                              options, r, &clock);
+        const RefinedMesh& f = r.refined;
+        std::vector<bool> held(f.is_free.size()), locked(f.is_free.size());
+        for (size_t v = 0; v < f.is_free.size(); ++v) {
+            locked[v] = !f.is_free[v];
+            held[v] = locked[v] || f.stopped_short[v];
+        }
+        untangle_and_optimise(f.mesh, held, locked, f.on_surface, surface, index, options, r,
+                              &clock);
     }
     r.quality = evaluate_quality(r.optimized.mesh, surface, index, options.report_distance);
     clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));

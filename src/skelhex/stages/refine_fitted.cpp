@@ -42,7 +42,7 @@ RefinedMesh refine_fitted(const HexMesh& mesh,
     const std::vector<double> input_sj = scaled_jacobians(mesh);
     const double input_min =
         input_sj.empty() ? 0 : *std::min_element(input_sj.begin(), input_sj.end());
-    RefinedMesh result{mesh, boundary_points(mesh), {}, {}};
+    RefinedMesh result{mesh, boundary_points(mesh), {}, {}, {}};
     std::vector<bool> stopped_short(mesh.points.size(), false);
     for (int level = 0; level < levels; ++level) {
         const size_t n_old = result.mesh.points.size();
@@ -84,10 +84,9 @@ RefinedMesh refine_fitted(const HexMesh& mesh,
     }
     result.is_free = grow_by_rings(result.mesh, std::move(damaged), options.free_rings);
     for (size_t v = 0; v < stopped_short.size(); ++v) {
-        if (!stopped_short[v]) continue;
-        result.on_surface[v] = false;
-        result.is_free[v] = false;
+        if (stopped_short[v]) result.on_surface[v] = false;
     }
+    result.stopped_short = std::move(stopped_short);
     return result;
 }
 

@@ -29,9 +29,11 @@ struct RefinedMesh {
     /// Per point: on the boundary of the refined mesh and on the surface (not stopped short).
     std::vector<bool> on_surface;
     /// Per point: within `free_rings` of a hex that the moves left below the input's smallest
-    /// scaled Jacobian, so that mending them moves these points only; a point stopped short
-    /// stays where it is, between the fitted boundary and the surface.
+    /// scaled Jacobian, so that mending them moves these points only.
     std::vector<bool> is_free;
+    /// Per point: a boundary point stopped short of the surface by max_move. The untangler,
+    /// whose moves are large, should hold it; the optimiser may move it as an interior point.
+    std::vector<bool> stopped_short;
     struct Stats {
         int n_levels = 0;
         int n_moved_points = 0;        ///< new boundary points moved onto the surface
