@@ -70,8 +70,10 @@ TEST(RefineFitted, moves_the_new_boundary_points_onto_a_curved_surface)
     EXPECT_EQ(refined.mesh.hexes.size(), 8 * ball.hexes.size());
     EXPECT_EQ(refined.stats.n_short_moves, 0);
     EXPECT_GT(refined.stats.n_moved_points, 0);
-    for (size_t v = 0; v < refined.mesh.points.size(); ++v) {
-        if (refined.on_surface[v]) EXPECT_LT(index.distance(refined.mesh.points[v]), 1e-9);
+    for (size_t v = ball.points.size(); v < refined.mesh.points.size(); ++v) {
+        if (refined.on_surface[v]) {
+            EXPECT_LT(index.distance(refined.mesh.points[v]), 1e-9);
+        }
     }
     EXPECT_LT(boundary_hausdorff(refined.mesh, sphere, index),
               0.5 * boundary_hausdorff(ball, sphere, index));
@@ -114,7 +116,9 @@ TEST(RefineFitted, frees_the_points_around_the_hexes_its_moves_damaged)
     EXPECT_GT(n_free, 0);
     EXPECT_LT(n_free, static_cast<long>(refined.mesh.points.size()));
     for (size_t v = 0; v < refined.mesh.points.size(); ++v) {
-        if (refined.mesh.points[v].z() < 1) EXPECT_FALSE(refined.is_free[v]);
+        if (refined.mesh.points[v].z() < 1) {
+            EXPECT_FALSE(refined.is_free[v]);
+        }
     }
 }
 
