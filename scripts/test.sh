@@ -1,12 +1,11 @@
 #!/usr/bin/env bash
 # Runs the whole test suite: installs the dependencies, builds in Release with warnings as
-# errors and runs every test, then builds again with AddressSanitizer + UBSan (warnings not
-# errors there: GCC 12 sees a false maybe-uninitialized in CGAL's headers) and runs the tests
-# again (all but the end-to-end models, and those of them labelled sanitized: real models meshed
-# end to end under the sanitizers; the Python module, label python, is not built there: an
-# interpreter that is not sanitized cannot load a sanitized module, nor the install test, label
-# install, which the Release pass runs), then fuzzes every reader
-# for a few seconds on its seed corpus.
+# errors and runs every test, then builds again with AddressSanitizer + UBSan and runs the tests
+# again, then fuzzes every reader for a few seconds on its seed corpus. The sanitized build has
+# warnings not as errors (GCC 12 sees a false maybe-uninitialized in CGAL's headers) and runs
+# neither the end-to-end models (but those labelled sanitized), nor the Python module (label
+# python: an interpreter that is not sanitized cannot load a sanitized module), nor the install
+# test (label install), which the Release pass runs.
 # With the environment variable CI set, a missing checker, Python module or data folder fails
 # the tests that need it instead of skipping them.
 set -euo pipefail
