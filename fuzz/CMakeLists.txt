@@ -8,6 +8,7 @@ set(sanitizers address,undefined)
 add_library(skelhex_fuzz_readers STATIC
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/atomic_file.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/hex_mesh_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/input_file.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/skeleton_io.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/tri_mesh_io.cpp
 )
