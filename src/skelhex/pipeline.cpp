@@ -54,53 +54,6 @@ std::string cat(const T&... parts)
     return s.str();
 }
 
-void untangle_and_optimise(const HexMesh& start,
-                           const std::vector<bool>& untangle_locked,
-                           const std::vector<bool>& optimise_locked,
-                           const std::vector<bool>& on_surface,
-                           const TriMesh& surface,
-                           const SurfaceIndex& index,
-                           const PipelineOptions& options,
-                           PipelineResult& r,
-                           StageClock* clock);
-
-/// The stages from the projection of the gridded structure to the optimisation, into r.
-void mesh_from_projection(const TubularStructure& gridded,
-                          const TriMesh& surface,
-                          const SurfaceIndex& index,
-                          const PipelineOptions& options,
-                          const ProjectionOptions& projection,
-                          PipelineResult& r,
-                          StageClock* clock)
-{
-    r.projected =
-        project_to_surface(gridded.mesh, gridded.point_origin, surface, index, projection);
-    const ProjectionStats& pj = r.projected.stats;
-    report(
-        clock, "projection",
-        cat(pj.n_boundary_points, " boundary points, ", pj.n_closest_fallbacks,
-            " by closest point, ", pj.n_folded_quads, " folded quads -> ", pj.n_folded_quads_left));
-
-    r.smoothed = smooth_interior(r.projected.mesh, r.projected.is_boundary);
-    report(clock, "interior smoothing", cat(r.smoothed.points.size(), " points"));
-
-    std::vector<bool> on_surface = r.projected.is_boundary;
-    if (options.use_pillow) {
-        r.pillowed = pillow(r.smoothed, options.pillow);
-        on_surface.assign(r.pillowed.mesh.points.size(), false);
-        for (int copy : r.pillowed.point_copy) {
-            if (copy != no_index) on_surface[copy] = true;
-        }
-        report(clock, "pillowing", cat(r.pillowed.layer_owner.size(), " hexes added"));
-    } else {
-        r.pillowed = {r.smoothed, {}, std::vector<int>(r.smoothed.points.size(), no_index)};
-    }
-
-    const std::vector<bool> nothing_locked(r.pillowed.mesh.points.size(), false);
-    untangle_and_optimise(r.pillowed.mesh, nothing_locked, nothing_locked, on_surface, surface,
-                          index, options, r, clock);
-}
-
 /// The untangling and the optimisation of `start`, whose points flagged `on_surface` stay on
 /// the surface and those flagged locked where they are, into r.untangled and r.optimized.
 void untangle_and_optimise(const HexMesh& start,
@@ -139,6 +92,44 @@ void untangle_and_optimise(const HexMesh& start,
         cat("min SJ ", rs.min_sj_before, " -> ", rs.min_sj_after, ", mean SJ ", rs.mean_sj_before,
             " -> ", rs.mean_sj_after, ", ", rs.n_rounds_kept, " rounds kept"));
 }
+
+/// The stages from the projection of the gridded structure to the optimisation, into r.
+void mesh_from_projection(const TubularStructure& gridded,
+                          const TriMesh& surface,
+                          const SurfaceIndex& index,
+                          const PipelineOptions& options,
+                          const ProjectionOptions& projection,
+                          PipelineResult& r,
+                          StageClock* clock)
+{
+    r.projected =
+        project_to_surface(gridded.mesh, gridded.point_origin, surface, index, projection);
+    const ProjectionStats& pj = r.projected.stats;
+    report(
+        clock, "projection",
+        cat(pj.n_boundary_points, " boundary points, ", pj.n_closest_fallbacks,
+            " by closest point, ", pj.n_folded_quads, " folded quads -> ", pj.n_folded_quads_left));
+
+    r.smoothed = smooth_interior(r.projected.mesh, r.projected.is_boundary);
+    report(clock, "interior smoothing", cat(r.smoothed.points.size(), " points"));
+
+    std::vector<bool> on_surface = r.projected.is_boundary;
+    if (options.use_pillow) {
+        r.pillowed = pillow(r.smoothed, options.pillow);
+        on_surface.assign(r.pillowed.mesh.points.size(), false);
+        for (int copy : r.pillowed.point_copy) {
+            if (copy != no_index) on_surface[copy] = true;
+        }
+        report(clock, "pillowing", cat(r.pillowed.layer_owner.size(), " hexes added"));
+    } else {
+        r.pillowed = {r.smoothed, {}, std::vector<int>(r.smoothed.points.size(), no_index)};
+    }
+
+    const std::vector<bool> nothing_locked(r.pillowed.mesh.points.size(), false);
+    untangle_and_optimise(r.pillowed.mesh, nothing_locked, nothing_locked, on_surface, surface,
+                          index, options, r, clock);
+}
+
 
 int n_inverted(const HexMesh& mesh)
 {
