@@ -9,6 +9,7 @@ packages=(
   clang clang-14 libclang-rt-14-dev libfuzzer-14-dev
   python3 python3-numpy python3-scipy
   python3-dev pybind11-dev python3-pytest
+  python3-vtk9 python3-matplotlib xvfb xauth
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -123,3 +123,8 @@ set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600 LABELS
 add_test(NAME readme.library_example_compiles
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_example.py ${PROJECT_SOURCE_DIR}/README.md
           ${CMAKE_CURRENT_SOURCE_DIR}/consumer/main.cpp)
+
+# The gallery script renders the example and writes a picture that is not blank.
+add_test(NAME python.gallery
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_gallery.py $<TARGET_FILE:skelhex_cli>)
+set_tests_properties(python.gallery PROPERTIES LABELS python TIMEOUT 300 SKIP_RETURN_CODE 77)
