@@ -45,7 +45,7 @@ void declare_options(CLI::App& app, CommandLine& line)
     app.description(
         "skelhex: structured all-hexahedral meshes of tubular shapes from their curve-skeleton.");
     app.set_version_flag("--version", std::string("skelhex ") + SKELHEX_VERSION);
-    app.add_flag("-q,--quiet", line.quiet, "Print errors only");
+    app.add_flag("-q,--quiet", line.quiet, "No progress or warnings on stderr, errors only (the summary on stdout stays)");
     app.add_flag("-v,--verbose", line.verbose, "Print details of every stage");
     app.require_subcommand(1);
     app.fallthrough();  // -q and -v after the subcommand too

@@ -28,6 +28,7 @@ add_library(skelhex
   skelhex/stages/clean_skeleton.cpp
   skelhex/stages/cone_templates.cpp
   skelhex/stages/contact_surface.cpp
+  skelhex/stages/sphere_containment.cpp
   skelhex/stages/detect_cones.cpp
   skelhex/stages/extract_skeleton.cpp
   skelhex/stages/grade_structure.cpp

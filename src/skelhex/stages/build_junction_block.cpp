@@ -13,6 +13,7 @@
 #include "skelhex/mesh/hex_mesh.h"
 #include "skelhex/mesh/hex_topology.h"
 #include "skelhex/quality/hex_quality.h"
+#include "skelhex/stages/sphere_containment.h"
 
 namespace skelhex {
 namespace {
@@ -137,74 +138,6 @@ Fit fit_block(const UnitBlock& block, const std::vector<Vec3>& dirs)
     return best;
 }
 
-double side_containment(const Vec3& ua, const Vec3& ub, const Vec3& s) { return ua.cross(ub).dot(s); }
-
-double containment(const std::vector<Vec3>& u,
-                   const std::vector<std::array<int, 4>>& arc_quads,
-                   const std::vector<Vec3>& dirs)
-{
-    double result = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < dirs.size(); ++i) {
-        const auto& q = arc_quads[i];
-        for (int k = 0; k < 4; ++k) result = std::min(result, side_containment(u[q[k]], u[q[(k + 1) % 4]], dirs[i]));
-    }
-    return result;
-}
-
-// Moves the boundary directions on the unit sphere until every arc passes through its quad with
-// the wanted margin, with a little umbrella smoothing to keep the quads fair.
-void relax_containment(std::vector<Vec3>& u,
-                       const UnitBlock& block,
-                       const std::vector<std::array<int, 4>>& arc_quads,
-                       const std::vector<Vec3>& dirs,
-                       const JunctionBlockOptions& options)
-{
-    const size_t n = u.size();
-    std::vector<std::vector<int>> neighbours(n);
-    for (const auto& q : block.quads) {
-        for (int k = 0; k < 4; ++k) {
-            neighbours[q[k]].push_back(q[(k + 1) % 4]);
-            neighbours[q[(k + 1) % 4]].push_back(q[k]);
-        }
-    }
-    constexpr double step = 0.05, smoothing = 0.05;
-    constexpr int patience = 100;  // iterations without progress before giving up
-    std::vector<Vec3> gradient(n);
-    double best = -std::numeric_limits<double>::infinity();
-    int best_iteration = 0;
-    for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
-        std::fill(gradient.begin(), gradient.end(), Vec3::Zero());
-        double worst = std::numeric_limits<double>::infinity();
-        for (size_t i = 0; i < dirs.size(); ++i) {
-            const auto& q = arc_quads[i];
-            for (int k = 0; k < 4; ++k) {
-                const int a = q[k], b = q[(k + 1) % 4];
-                const double g = side_containment(u[a], u[b], dirs[i]);
-                worst = std::min(worst, g);
-                const double violation = options.margin - g;
-                if (violation <= 0) continue;
-                gradient[a] += violation * u[b].cross(dirs[i]);
-                gradient[b] += violation * dirs[i].cross(u[a]);
-            }
-        }
-        if (worst >= options.margin) return;
-        if (worst > best + 1e-4) {
-            best = worst;
-            best_iteration = iteration;
-        } else if (iteration - best_iteration > patience) {
-            return;
-        }
-        for (size_t v = 0; v < n; ++v) {
-            if (!block.is_boundary[v]) continue;
-            Vec3 mean = Vec3::Zero();
-            for (int w : neighbours[v]) mean += u[w];
-            mean /= static_cast<double>(neighbours[v].size());
-            const Vec3 move = step * gradient[v] + smoothing * (mean - u[v]);
-            u[v] = (u[v] + move - move.dot(u[v]) * u[v]).normalized();
-        }
-    }
-}
-
 double max_angle_deg(const UnitBlock& block, const Fit& fit, const std::vector<Vec3>& dirs)
 {
     double worst = 0;
@@ -250,7 +183,13 @@ JunctionBlock build_junction_block(const Vec3& centre,
         for (size_t v = 0; v < u.size(); ++v) u[v] = fit.rotation * block.mesh.points[v];
         std::vector<std::array<int, 4>> arc_quads;
         for (int q : fit.quad_of_arc) arc_quads.push_back(block.quads[q]);
-        relax_containment(u, block, arc_quads, directions, options);
+        relax_containment(u, arc_quads, directions, quad_neighbours(static_cast<int>(u.size()), block.quads),
+                          block.is_boundary,
+                          {.margin = options.margin,
+                           .max_iterations = options.max_iterations,
+                           .patience = 100,
+                           .smooth_while_uncontained = true,
+                           .keep_best = false});
 
         JunctionBlock result;
         result.cells = cells;

@@ -14,6 +14,7 @@
 #include <set>
 
 #include "skelhex/core/assert.h"
+#include "skelhex/stages/sphere_containment.h"
 
 namespace skelhex {
 namespace {
@@ -24,8 +25,6 @@ struct Layout {
     std::vector<Vec3> corners;
     std::vector<Quad> quads;
 };
-
-double side_containment(const Vec3& a, const Vec3& b, const Vec3& s) { return a.cross(b).dot(s); }
 
 Vec3 any_perpendicular(const Vec3& t)
 {
@@ -488,66 +487,14 @@ std::optional<Layout> hull_dual(const std::vector<Vec3>& dirs, std::mt19937_64& 
     return dual(map);
 }
 
-// Moves the contact vertices on the sphere until every quad contains its direction with the
-// wanted margin (projected gradient on the squared hinge); keeps the best state met. Umbrella
-// smoothing only once every quad contains its direction: before, it collapses tangled quads
-// onto one point, where the hinge gradient vanishes.
-void relax_containment(Layout& layout, const std::vector<Vec3>& dirs, const ContactSurfaceOptions& options)
-{
-    const size_t n = layout.corners.size();
-    std::vector<std::vector<int>> neighbours(n);
-    for (const Quad& q : layout.quads) {
-        for (int k = 0; k < 4; ++k) {
-            neighbours[q[k]].push_back(q[(k + 1) % 4]);
-            neighbours[q[(k + 1) % 4]].push_back(q[k]);
-        }
-    }
-    constexpr double step = 0.05, smoothing = 0.05;
-    constexpr int patience = 500;
-    std::vector<Vec3>& c = layout.corners;
-    std::vector<Vec3> best_corners = c;
-    double best = -std::numeric_limits<double>::infinity();
-    int best_iteration = 0;
-    std::vector<Vec3> gradient(n);
-    for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
-        std::fill(gradient.begin(), gradient.end(), Vec3::Zero());
-        double worst = std::numeric_limits<double>::infinity();
-        for (size_t i = 0; i < dirs.size(); ++i) {
-            const Quad& q = layout.quads[i];
-            for (int k = 0; k < 4; ++k) {
-                const int a = q[k], b = q[(k + 1) % 4];
-                const double g = side_containment(c[a], c[b], dirs[i]);
-                worst = std::min(worst, g);
-                const double violation = options.margin - g;
-                if (violation <= 0) continue;
-                gradient[a] += violation * c[b].cross(dirs[i]);
-                gradient[b] += violation * dirs[i].cross(c[a]);
-            }
-        }
-        if (worst > best) {
-            if (worst > best + 1e-4) best_iteration = iteration;
-            best = worst;
-            best_corners = c;
-        } else if (iteration - best_iteration > patience) {
-            break;
-        }
-        if (worst >= options.margin) break;
-        for (size_t v = 0; v < n; ++v) {
-            Vec3 mean = Vec3::Zero();
-            for (int w : neighbours[v]) mean += c[w];
-            mean /= static_cast<double>(neighbours[v].size());
-            const Vec3 move = step * gradient[v] + (worst > 0 ? smoothing : 0.0) * (mean - c[v]);
-            c[v] = (c[v] + move - move.dot(c[v]) * c[v]).normalized();
-        }
-    }
-    c = best_corners;
-}
-
 ContactSurface finish(Layout layout, const std::vector<Vec3>& dirs, bool is_orange, const ContactSurfaceOptions& options)
 {
-    relax_containment(layout, dirs, options);
+    relax_containment(layout.corners, layout.quads, dirs,
+                      quad_neighbours(static_cast<int>(layout.corners.size()), layout.quads),
+                      std::vector<bool>(layout.corners.size(), true),
+                      {.margin = options.margin, .max_iterations = options.max_iterations, .patience = 500});
     ContactSurface surface;
-    surface.containment = contact_containment(layout.corners, layout.quads, dirs);
+    surface.containment = containment(layout.corners, layout.quads, dirs);
     surface.corners = std::move(layout.corners);
     surface.quads = std::move(layout.quads);
     surface.is_orange = is_orange;
@@ -555,19 +502,6 @@ ContactSurface finish(Layout layout, const std::vector<Vec3>& dirs, bool is_oran
 }
 
 }  // namespace
-
-double contact_containment(const std::vector<Vec3>& corners,
-                           const std::vector<std::array<int, 4>>& quads,
-                           const std::vector<Vec3>& directions)
-{
-    double result = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < directions.size(); ++i) {
-        for (int k = 0; k < 4; ++k) {
-            result = std::min(result, side_containment(corners[quads[i][k]], corners[quads[i][(k + 1) % 4]], directions[i]));
-        }
-    }
-    return result;
-}
 
 ContactSurface build_contact_surface(const std::vector<Vec3>& directions, const ContactSurfaceOptions& options)
 {

@@ -37,9 +37,4 @@ struct ContactSurface {
 ContactSurface build_contact_surface(const std::vector<Vec3>& directions,
                                      const ContactSurfaceOptions& options = {});
 
-/// min over directions and quad sides of det(c_j, c_j+1, s_i).
-double contact_containment(const std::vector<Vec3>& corners,
-                           const std::vector<std::array<int, 4>>& quads,
-                           const std::vector<Vec3>& directions);
-
 }  // namespace skelhex
