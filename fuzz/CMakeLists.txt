@@ -7,10 +7,16 @@ endif()
 set(sanitizers address,undefined)
 add_library(skelhex_fuzz_readers STATIC
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/atomic_file.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/gmsh_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/hex_mesh_check.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/hex_mesh_io.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/input_file.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/medit_io.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/skeleton_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/text_scanner.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/tri_mesh_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/vtk_legacy_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/vtu_io.cpp
 )
 target_include_directories(skelhex_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_features(skelhex_fuzz_readers PUBLIC cxx_std_20)

@@ -5,11 +5,17 @@ add_library(skelhex
   skelhex/core/parallel.cpp
   skelhex/io/atomic_file.cpp
   skelhex/io/debug_io.cpp
+  skelhex/io/gmsh_io.cpp
+  skelhex/io/hex_mesh_check.cpp
   skelhex/io/hex_mesh_io.cpp
   skelhex/io/input_file.cpp
+  skelhex/io/medit_io.cpp
   skelhex/io/report_io.cpp
   skelhex/io/skeleton_io.cpp
+  skelhex/io/text_scanner.cpp
   skelhex/io/tri_mesh_io.cpp
+  skelhex/io/vtk_legacy_io.cpp
+  skelhex/io/vtu_io.cpp
   skelhex/mesh/hex_topology.cpp
   skelhex/pipeline.cpp
   skelhex/mesh/skeleton.cpp
