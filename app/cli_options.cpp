@@ -54,7 +54,15 @@ void declare_options(CLI::App& app, CommandLine& line)
     mesh->add_option("SURFACE", line.mesh.surface, "Closed triangle surface (.obj, .off, .ply, .stl)")
         ->required();
     mesh->add_option("SKELETON", line.mesh.skeleton, "Curve-skeleton (.skel, .cg, .cgr, polyline .obj)");
-    mesh->add_option("-o,--output", line.mesh.output, "Hex mesh to write (.mesh, .vtk, .vtu, .msh)")->required();
+    mesh->add_option("-o,--output", line.mesh.output,
+                     "Hex mesh to write (.mesh, .vtk, .vtu, .msh, .inp)")
+        ->required();
+    mesh->add_option("--boundary-out", line.mesh.boundary_out,
+                     "Write the boundary quads with their group ids (.obj, .vtk)");
+    CLI::Option* ascii =
+        mesh->add_flag("--ascii", line.mesh.ascii, "Write .vtu as ASCII (binary by default)");
+    mesh->add_flag("--binary", line.mesh.binary, "Write .msh as Gmsh 4.1 binary (ASCII by default)")
+        ->excludes(ascii);
     mesh->add_option("-l,--level", line.mesh.level, "Uniform 2x2x2 splits of the coarse structure")
         ->check(CLI::Range(0, 5))
         ->capture_default_str();
@@ -90,7 +98,11 @@ void declare_options(CLI::App& app, CommandLine& line)
     line.skeleton_app = skeleton;
 
     CLI::App* quality = app.add_subcommand("quality", "Measure a hex mesh: scaled Jacobian, conformity, boundary, distance");
-    quality->add_option("MESH", line.quality.mesh, "Hex mesh (.mesh, .vtk, .vtu, .msh)")->required();
+    quality->add_option("MESH", line.quality.mesh, "Hex mesh (.mesh, .vtk, .vtu, .msh, .inp)")
+        ->required();
+    quality->add_option(
+        "-o,--output", line.quality.output,
+        "Write the mesh with its scaled Jacobian per hex and its boundary (any hex mesh format)");
     quality->add_option("--surface", line.quality.surface, "Reference surface for the two-sided distance");
     quality->add_option("--json", line.quality.json, "Write the report as JSON to this file");
     quality->add_option("--samples", line.quality.n_samples, "Surface samples per side for the distance")

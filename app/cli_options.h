@@ -16,6 +16,7 @@ struct QualityCommand {
     std::string mesh;
     std::string surface;
     std::string json;
+    std::string output;  ///< the mesh again, with its per-hex scaled Jacobian and boundary
     int n_samples = 200000;
     std::optional<double> min_sj;
     int threads = 0;  ///< 0: hardware concurrency
@@ -45,6 +46,9 @@ struct MeshCommand {
     std::string surface;
     std::string skeleton;
     std::string output;
+    std::string boundary_out;  ///< the boundary quads with their group ids
+    bool ascii = false;        ///< every format as text, .vtu included
+    bool binary = false;       ///< .msh 4.1 binary too
     int level = 2;
     bool no_pillow = false;
     bool no_resolution_scaling = false;

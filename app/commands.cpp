@@ -25,6 +25,7 @@
 #include "skelhex/mesh/surface_index.h"
 #include "skelhex/mesh/surface_repair.h"
 #include "skelhex/pipeline.h"
+#include "skelhex/quality/describe_hex_mesh.h"
 #include "skelhex/quality/quality_report.h"
 #include "skelhex/stages/move_nodes_inside.h"
 
@@ -73,7 +74,11 @@ CheckedSkeleton load_skeleton(const std::string& path)
 int run_mesh(const MeshCommand& command)
 {
     set_thread_count(command.threads);
-    check_hex_mesh_output(command.output);
+    const HexMeshWriteOptions write_options{.encoding = command.ascii    ? MeshEncoding::ascii
+                                                        : command.binary ? MeshEncoding::binary
+                                                                         : MeshEncoding::standard};
+    check_hex_mesh_output(command.output, write_options);
+    if (!command.boundary_out.empty()) check_boundary_output(command.boundary_out);
     if (!command.stats.empty()) check_can_write(command.stats);
     const RepairedSurface surface = load_surface(command.surface);
     std::optional<Skeleton> skeleton;
@@ -104,7 +109,10 @@ int run_mesh(const MeshCommand& command)
         }
     }();
     for (const auto& warning : result.prepared.warnings) log_warning("skeleton: " + warning);
-    write_hex_mesh(command.output, result.mesh());
+    write_hex_mesh(command.output, result.mesh(), result.fields, write_options);
+    if (!command.boundary_out.empty()) {
+        write_boundary_quads(command.boundary_out, result.mesh(), result.fields);
+    }
     if (!command.dump.empty()) write_pipeline_dump(command.dump, result);
     if (!command.stats.empty()) write_text_file(command.stats, pipeline_stats_json(result));
     const QualityGate gate{.min_sj = command.min_sj.value_or(0.0),
@@ -154,6 +162,7 @@ int run_quality(const QualityCommand& command)
 {
     set_thread_count(command.threads);
     if (!command.json.empty()) check_can_write(command.json);
+    if (!command.output.empty()) check_hex_mesh_output(command.output);
     Timer timer;
     const HexMesh mesh = read_hex_mesh(command.mesh);
     log_info("mesh " + command.mesh + ": " + std::to_string(mesh.hexes.size()) + " hexes");
@@ -166,6 +175,7 @@ int run_quality(const QualityCommand& command)
     }
     std::cout << quality_report_text(report);
     if (!command.json.empty()) write_text_file(command.json, quality_report_json(report));
+    if (!command.output.empty()) write_hex_mesh(command.output, mesh, describe_hex_mesh(mesh));
     log_info("quality measured in " + std::to_string(timer.seconds()) + " s");
     if (command.min_sj && report.min_sj <= *command.min_sj) {
         log_error(command.mesh + ": " + hexes_at_or_below_text(mesh, *command.min_sj) +

@@ -6,21 +6,24 @@ endif()
 
 set(sanitizers address,undefined)
 add_library(skelhex_fuzz_readers STATIC
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/abaqus_io.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/atomic_file.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/gmsh_io.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/hex_mesh_check.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/hex_mesh_io.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/input_file.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/medit_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/mesh_data.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/skeleton_io.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/text_scanner.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/tri_mesh_io.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/vtk_legacy_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/vtu_binary.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/vtu_io.cpp
 )
 target_include_directories(skelhex_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_features(skelhex_fuzz_readers PUBLIC cxx_std_20)
-target_link_libraries(skelhex_fuzz_readers PUBLIC Eigen3::Eigen)
+target_link_libraries(skelhex_fuzz_readers PUBLIC Eigen3::Eigen ZLIB::ZLIB)
 target_compile_options(skelhex_fuzz_readers PUBLIC
   -fsanitize=fuzzer-no-link,${sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer)
 skelhex_set_warnings(skelhex_fuzz_readers)
@@ -43,7 +46,7 @@ endforeach()
 foreach(format skel cg cgr obj)
   skelhex_add_fuzzer(skeleton_${format} skeleton_fuzzer.cpp .${format})
 endforeach()
-foreach(format mesh vtk vtu msh)
+foreach(format mesh vtk vtu msh inp)
   skelhex_add_fuzzer(hex_${format} hex_mesh_fuzzer.cpp .${format})
 endforeach()
 

@@ -3,18 +3,22 @@ add_library(skelhex
   skelhex/core/assignment.cpp
   skelhex/core/memory.cpp
   skelhex/core/parallel.cpp
+  skelhex/io/abaqus_io.cpp
   skelhex/io/atomic_file.cpp
+  skelhex/io/boundary_io.cpp
   skelhex/io/debug_io.cpp
   skelhex/io/gmsh_io.cpp
   skelhex/io/hex_mesh_check.cpp
   skelhex/io/hex_mesh_io.cpp
   skelhex/io/input_file.cpp
   skelhex/io/medit_io.cpp
+  skelhex/io/mesh_data.cpp
   skelhex/io/report_io.cpp
   skelhex/io/skeleton_io.cpp
   skelhex/io/text_scanner.cpp
   skelhex/io/tri_mesh_io.cpp
   skelhex/io/vtk_legacy_io.cpp
+  skelhex/io/vtu_binary.cpp
   skelhex/io/vtu_io.cpp
   skelhex/mesh/hex_topology.cpp
   skelhex/pipeline.cpp
@@ -26,6 +30,7 @@ add_library(skelhex
   skelhex/mesh/surface_index.cpp
   skelhex/mesh/surface_repair.cpp
   skelhex/mesh/triangle_bvh.cpp
+  skelhex/quality/describe_hex_mesh.cpp
   skelhex/quality/hex_quality.cpp
   skelhex/quality/quality_report.cpp
   skelhex/stages/boundary_coverage.cpp
@@ -37,6 +42,7 @@ add_library(skelhex
   skelhex/stages/detect_cones.cpp
   skelhex/stages/extract_skeleton.cpp
   skelhex/stages/grade_structure.cpp
+  skelhex/stages/hex_origins.cpp
   skelhex/stages/move_nodes_inside.cpp
   skelhex/stages/pillow.cpp
   skelhex/stages/prepare_skeleton.cpp
@@ -56,6 +62,6 @@ target_include_directories(skelhex PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOUR
 # Position-independent, so that the Python module (a shared object) can link it.
 set_target_properties(skelhex PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_features(skelhex PUBLIC cxx_std_20)
-target_link_libraries(skelhex PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json TBB::tbb)
+target_link_libraries(skelhex PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json TBB::tbb ZLIB::ZLIB)
 target_compile_definitions(skelhex PRIVATE SKELHEX_VERSION="${PROJECT_VERSION}")
 skelhex_set_warnings(skelhex)

@@ -8,6 +8,7 @@ add_executable(skelhex_tests
   extract_skeleton_test.cpp
   fixtures.cpp
   grade_structure_test.cpp
+  hex_mesh_fields_test.cpp
   hex_mesh_io_test.cpp
   hex_topology_test.cpp
   hex_quality_test.cpp

@@ -213,6 +213,16 @@ TEST(HexMeshIo, round_trips_gmsh)
     expect_round_trip("grid.msh");
 }
 
+TEST(HexMeshIo, round_trips_abaqus)
+{
+    expect_round_trip("grid.inp");
+}
+
+TEST(HexMeshIo, abaqus_hexes_keep_positive_volume)
+{
+    expect_positive_volume("grid.inp");
+}
+
 TEST(HexMeshIo, medit_hexes_keep_positive_volume)
 {
     expect_positive_volume("grid.mesh");
@@ -254,7 +264,7 @@ TEST(HexMeshIo, writes_fields_as_cell_data)
     const HexMesh mesh = jittered_grid();
     const std::vector<CellField> fields = two_fields(mesh);
     for (const char* name : {"f.mesh", "f.vtk", "f.vtu", "f.msh"}) {
-        write_hex_mesh(dir / name, mesh, fields);
+        write_hex_mesh(dir / name, mesh, fields, {.encoding = MeshEncoding::ascii});
     }
 
     const std::string vtk = text_of(dir / "f.vtk");
@@ -594,11 +604,18 @@ TEST(HexMeshIo, joins_the_pieces_of_a_vtu)
     EXPECT_EQ(mesh.hexes[1], (std::array<int, 8>{8, 9, 10, 11, 12, 13, 14, 15}));
 }
 
-TEST(HexMeshIo, rejects_binary_gmsh)
+TEST(HexMeshIo, rejects_big_endian_binary_gmsh)
 {
-    const fs::path path =
-        write_text("binary.msh", "$MeshFormat\n4.1 1 8\n\x01\0\0\0\n$EndMeshFormat\n");
-    EXPECT_NE(input_error_of(path).find("binary .msh files are not supported"), std::string::npos);
+    const fs::path path = write_text(
+        "binary.msh", std::string("$MeshFormat\n4.1 1 8\n\0\0\0\x01\n$EndMeshFormat\n", 40));
+    EXPECT_NE(input_error_of(path).find("big-endian binary .msh is not supported"),
+              std::string::npos)
+        << input_error_of(path);
+    const fs::path v2 =
+        write_text("binary22.msh", "$MeshFormat\n2.2 1 8\n\x01\0\0\0\n$EndMeshFormat\n");
+    EXPECT_NE(input_error_of(v2).find("binary .msh files are read in version 4.1 only"),
+              std::string::npos)
+        << input_error_of(v2);
 }
 
 TEST(HexMeshIo, reads_every_lmps16_reference_mesh)
@@ -652,7 +669,7 @@ TEST(HexMeshIo, round_trips_unreferenced_nan_points)
     HexMesh mesh = test::hex_grid(1, 1, 1);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     mesh.points.emplace_back(nan, nan, nan);
-    for (const char* name : {"nan.mesh", "nan.vtk", "nan.vtu", "nan.msh"}) {
+    for (const char* name : {"nan.mesh", "nan.vtk", "nan.vtu", "nan.msh", "nan.inp"}) {
         SCOPED_TRACE(name);
         const fs::path path = test::temp_dir() / name;
         write_hex_mesh(path, mesh);
@@ -695,6 +712,14 @@ private:
     fs::path path_;
 };
 
+/// The encoding a test file's name asks for: *_ascii.*, *_binary.*, or the format's standard.
+MeshEncoding encoding_of(const std::string& name)
+{
+    if (name.find("_ascii.") != std::string::npos) return MeshEncoding::ascii;
+    if (name.find("_binary.") != std::string::npos) return MeshEncoding::binary;
+    return MeshEncoding::standard;
+}
+
 /// Reads `text` from a file at `path`: it must give a mesh or throw InputError, nothing else.
 void expect_mesh_or_input_error(const fs::path& path, const std::string& text)
 {
@@ -719,9 +744,10 @@ TEST(HexMeshIo, survives_every_truncation_of_every_format)
     const fs::path& dir = scratch.path();
     const HexMesh mesh = test::hex_grid(1, 1, 2);
     const std::vector<CellField> fields = two_fields(mesh);
-    for (const char* name : {"t.mesh", "t.vtk", "t.vtu", "t.msh"}) {
+    for (const char* name :
+         {"t.mesh", "t.vtk", "t.vtu", "t_ascii.vtu", "t.msh", "t_binary.msh", "t.inp"}) {
         SCOPED_TRACE(name);
-        write_hex_mesh(dir / name, mesh, fields);
+        write_hex_mesh(dir / name, mesh, fields, {.encoding = encoding_of(name)});
         const std::string text = text_of(dir / name);
         for (std::size_t size = 0; size < text.size(); ++size) {
             expect_mesh_or_input_error(dir / name, text.substr(0, size));
@@ -737,9 +763,10 @@ TEST(HexMeshIo, survives_random_corruption_of_every_format)
     const std::vector<CellField> fields = two_fields(mesh);
     const std::string alphabet = std::string("0123456789-+.eE \n\t<>/\"$#xnaZ") + '\0' + '\xff';
     std::mt19937_64 random(7);
-    for (const char* name : {"c.mesh", "c.vtk", "c.vtu", "c.msh"}) {
+    for (const char* name :
+         {"c.mesh", "c.vtk", "c.vtu", "c_ascii.vtu", "c.msh", "c_binary.msh", "c.inp"}) {
         SCOPED_TRACE(name);
-        write_hex_mesh(dir / name, mesh, fields);
+        write_hex_mesh(dir / name, mesh, fields, {.encoding = encoding_of(name)});
         const std::string text = text_of(dir / name);
         for (int trial = 0; trial < 400; ++trial) {
             std::string corrupt = text;

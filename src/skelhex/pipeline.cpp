@@ -11,7 +11,9 @@
 #include "skelhex/mesh/skeleton_scale.h"
 #include "skelhex/mesh/surface_distance.h"
 #include "skelhex/mesh/surface_index.h"
+#include "skelhex/quality/describe_hex_mesh.h"
 #include "skelhex/quality/hex_quality.h"
+#include "skelhex/stages/hex_origins.h"
 #include "skelhex/stages/refine_fitted.h"
 #include "skelhex/stages/refine_structure.h"
 #include "skelhex/stages/smooth_interior.h"
@@ -255,6 +257,16 @@ void retry_with_smoothed_paths(const TriMesh& surface,
     r = std::move(again);
 }
 
+/// The fields of the final mesh; every hex's origin is carried from the gridded structure
+/// through the pillow layer (projection, smoothing, untangling and optimisation keep the hexes)
+/// and, when `refined`, through refine_fitted.
+HexMeshFields final_fields(const PipelineResult& r, bool refined)
+{
+    std::vector<HexOrigin> origin = pillowed_origins(structure_origins(r.gridded), r.pillowed);
+    if (refined) origin = refined_origins(origin, r.refined);
+    return describe_hex_mesh(r.mesh(), std::move(origin));
+}
+
 }  // namespace
 
 TooManyHexes::TooManyHexes(std::int64_t n_hexes_, std::int64_t limit_, int level_)
@@ -314,6 +326,7 @@ PipelineResult run_pipeline(const TriMesh& surface,
         untangle_and_optimise(f.mesh, held, locked, f.on_surface, surface, index, options, r,
                               &clock);
     }
+    r.fields = final_fields(r, options.level > fitting.level);
     r.quality = evaluate_quality(r.optimized.mesh, surface, index, options.report_distance);
     clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));
     return r;

@@ -10,6 +10,7 @@
 
 #include "skelhex/core/error.h"
 #include "skelhex/mesh/hex_mesh.h"
+#include "skelhex/mesh/hex_mesh_fields.h"
 #include "skelhex/mesh/skeleton.h"
 #include "skelhex/mesh/tri_mesh.h"
 #include "skelhex/quality/quality_report.h"
@@ -104,6 +105,9 @@ struct PipelineResult {
     RaiseWorstResult optimized;  ///< of the refined mesh, when level > fitted_level
     RefinedMesh refined;         ///< the optimised fitted mesh refined, when level > fitted_level
     int n_retries = 0;      ///< times the projection and what follows it were run again
+    /// Of the final mesh: each hex's scaled Jacobian, skeleton part and level, the boundary
+    /// points, the boundary quads and their groups (what the writers add to the mesh).
+    HexMeshFields fields;
     QualityReport quality;  ///< of optimized.mesh, the final mesh
     std::vector<StageReport> stages;
 

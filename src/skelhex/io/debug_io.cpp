@@ -43,7 +43,7 @@ void write_pipeline_dump(const std::filesystem::path& dir, const PipelineResult&
     write_hex_mesh(dir / "5_smoothed.vtk", r.smoothed, gridded_labels);
     write_hex_mesh(dir / "6_pillowed.vtk", r.pillowed.mesh);
     write_hex_mesh(dir / "7_untangled.vtk", r.untangled.mesh);
-    write_hex_mesh(dir / "8_final.vtk", r.optimized.mesh);
+    write_hex_mesh(dir / "8_final.vtk", r.optimized.mesh, r.fields);
 }
 
 std::string pipeline_stats_json(const PipelineResult& r)

@@ -178,17 +178,26 @@ HexMesh read_medit(const Source& src)
     return mesh;
 }
 
-void write_medit(Writer& out, const HexMesh& mesh, const std::vector<CellField>& fields)
+void write_medit(Writer& out, const HexMesh& mesh, const MeshData& data)
 {
+    const DataArray* vertex_ref = MeshData::first_integers(data.points);
+    const DataArray* hex_ref = MeshData::first_integers(data.cells);
     out << "MeshVersionFormatted 1\nDimension 3\n\nVertices\n" << mesh.points.size() << '\n';
-    for (const Vec3& p : mesh.points) {
-        write_point(out, p);
-        out << " 0\n";
+    for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+        write_point(out, mesh.points[v]);
+        out << ' ' << (vertex_ref ? vertex_ref->integers[v] : 0) << '\n';
+    }
+    if (!data.boundary.empty()) {
+        out << "\nQuadrilaterals\n" << data.boundary.size() << '\n';
+        for (const BoundaryFace& face : data.boundary) {
+            for (const int v : face.corners) out << v + 1 << ' ';
+            out << face.group + 1 << '\n';
+        }
     }
     out << "\nHexahedra\n" << mesh.hexes.size() << '\n';
     for (std::size_t h = 0; h < mesh.hexes.size(); ++h) {
         for (const int v : mesh.hexes[h]) out << v + 1 << ' ';
-        out << (fields.empty() ? 0 : fields[0].values[h]) << '\n';
+        out << (hex_ref ? hex_ref->integers[h] : 0) << '\n';
     }
     out << "\nEnd\n";
 }

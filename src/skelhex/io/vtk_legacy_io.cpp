@@ -205,7 +205,30 @@ HexMesh read_vtk(const Source& src)
     return mesh;
 }
 
-void write_vtk(Writer& out, const HexMesh& mesh, const std::vector<CellField>& fields)
+namespace {
+
+void write_arrays(Writer& out,
+                  std::string_view section,
+                  std::size_t n,
+                  const std::vector<DataArray>& arrays)
+{
+    if (arrays.empty()) return;
+    out << section << ' ' << n << '\n';
+    for (std::size_t f = 0; f < arrays.size(); ++f) {
+        const DataArray& array = arrays[f];
+        out << "SCALARS " << vtk_name(array.name, f) << (array.is_real ? " double" : " int")
+            << " 1\nLOOKUP_TABLE default\n";
+        if (array.is_real) {
+            for (const double value : array.reals) out << value << '\n';
+        } else {
+            for (const int value : array.integers) out << value << '\n';
+        }
+    }
+}
+
+}  // namespace
+
+void write_vtk(Writer& out, const HexMesh& mesh, const MeshData& data)
 {
     const auto n_hexes = static_cast<long long>(mesh.hexes.size());
     out << "# vtk DataFile Version 3.0\nskelhex hex mesh\nASCII\nDATASET UNSTRUCTURED_GRID\n";
@@ -222,12 +245,8 @@ void write_vtk(Writer& out, const HexMesh& mesh, const std::vector<CellField>& f
     }
     out << "CELL_TYPES " << n_hexes << '\n';
     for (long long h = 0; h < n_hexes; ++h) out << "12\n";
-    if (fields.empty()) return;
-    out << "CELL_DATA " << n_hexes << '\n';
-    for (std::size_t f = 0; f < fields.size(); ++f) {
-        out << "SCALARS " << vtk_name(fields[f].name, f) << " int 1\nLOOKUP_TABLE default\n";
-        for (const int value : fields[f].values) out << value << '\n';
-    }
+    write_arrays(out, "CELL_DATA", mesh.hexes.size(), data.cells);
+    write_arrays(out, "POINT_DATA", mesh.points.size(), data.points);
 }
 
 }  // namespace skelhex::detail

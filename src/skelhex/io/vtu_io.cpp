@@ -1,7 +1,6 @@
 // Copyright (c) 2026 the skelhex authors
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "skelhex/io/hex_formats.h"
-
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -9,7 +8,10 @@
 #include <vector>
 
 #include "skelhex/core/error.h"
+#include "skelhex/io/hex_formats.h"
 #include "skelhex/io/hex_mesh_check.h"
+#include "skelhex/io/mesh_data.h"
+#include "skelhex/io/vtu_binary.h"
 
 // VTK XML .vtu (unstructured grid).
 namespace skelhex::detail {
@@ -141,6 +143,60 @@ std::pair<std::vector<T>, std::size_t> read_data_array(const Source& src,
     }
 }
 
+/// How the binary arrays of a file are stored: the layout, and the raw appended block.
+struct VtuBinary {
+    VtuBinaryLayout layout;
+    bool little_endian = true;
+    std::optional<std::string_view> appended;  ///< the bytes after the '_' of <AppendedData>
+};
+
+/// The values of a DataArray in binary (inline base64) or appended format, whose tag is `tag`.
+template <typename T>
+std::pair<std::vector<T>, std::size_t> read_binary_array(const Source& src,
+                                                         const XmlTag& tag,
+                                                         std::string_view format,
+                                                         const VtuBinary& binary)
+{
+    if (!binary.little_endian) src.fail(tag.begin, "big-endian binary .vtu data is not supported");
+    const std::string_view type = attribute(tag, "type").value_or("");
+    if (vtu_type_size(type) == 0) src.fail(tag.begin, "DataArray of unknown type " + shown(type));
+    std::vector<T> values;
+    std::size_t used = 0;
+    std::string error;
+    std::size_t next = tag.end;
+    bool ok = false;
+    if (format == "appended") {
+        if (!binary.appended)
+            src.fail(tag.begin, "an appended DataArray, but no raw <AppendedData>");
+        const std::optional<long long> offset = to_integer(attribute(tag, "offset").value_or(""));
+        if (!offset || *offset < 0 || *offset > static_cast<long long>(binary.appended->size())) {
+            src.fail(tag.begin, "appended DataArray offset " +
+                                    shown(attribute(tag, "offset").value_or("")) +
+                                    " is not in the appended data");
+        }
+        ok = decode_vtu_array(binary.appended->substr(static_cast<std::size_t>(*offset)), type,
+                              binary.layout, values, used, error);
+        if (!tag.is_self_closing) {
+            next = src.text.find("</DataArray", tag.end);
+            if (next == std::string_view::npos) src.fail(tag.begin, "unterminated DataArray");
+        }
+    } else {
+        if (tag.is_self_closing) return {std::move(values), tag.end};
+        const std::size_t end = src.text.find("</DataArray", tag.end);
+        if (end == std::string_view::npos) src.fail(tag.begin, "unterminated DataArray");
+        std::string bytes;
+        if (!base64_decode(src.text.substr(tag.end, end - tag.end), bytes)) {
+            src.fail(tag.begin, "a binary DataArray that is not base64");
+        }
+        ok = decode_vtu_array(std::string_view(bytes), type, binary.layout, values, used, error);
+        next = end;
+    }
+    if (!ok)
+        src.fail(tag.begin,
+                 "DataArray " + shown(attribute(tag, "Name").value_or("")) + ": " + error);
+    return {std::move(values), next};
+}
+
 /// One <Piece> of a .vtu file as read so far.
 struct VtuPiece {
     std::size_t pos = 0;
@@ -262,6 +318,35 @@ std::string xml_name(const std::string& name, std::size_t i)
     return out;
 }
 
+/// The binary layout that the <VTKFile> tag announces, and where the raw appended data is.
+VtuBinary binary_storage(const Source& src, const XmlTag& file)
+{
+    VtuBinary binary;
+    const std::string_view header = attribute(file, "header_type").value_or("UInt32");
+    if (header != "UInt32" && header != "UInt64")
+        src.fail(file.begin, "header_type " + shown(header));
+    binary.layout.header_64 = header == "UInt64";
+    const std::string_view compressor = attribute(file, "compressor").value_or("");
+    if (!compressor.empty() && compressor != "vtkZLibDataCompressor") {
+        src.fail(file.begin, "compressor " + shown(compressor) + " is not supported (only zlib)");
+    }
+    binary.layout.zlib = !compressor.empty();
+    binary.little_endian = attribute(file, "byte_order").value_or("LittleEndian") == "LittleEndian";
+    const std::size_t at = src.text.find("<AppendedData");
+    if (at == std::string_view::npos) return binary;
+    const std::optional<XmlTag> tag = next_tag(src, at);
+    if (!tag) src.fail(at, "unterminated XML tag");
+    const std::string_view encoding = attribute(*tag, "encoding").value_or("");
+    if (encoding != "raw") {
+        src.fail(at, "appended data encoded as " + shown(encoding) +
+                         " is not supported (raw is; or save the arrays as binary or ASCII)");
+    }
+    const std::size_t underscore = src.text.find('_', tag->end);
+    if (underscore == std::string_view::npos) src.fail(at, "<AppendedData> without its '_'");
+    binary.appended = src.text.substr(underscore + 1);
+    return binary;
+}
+
 }  // namespace
 
 HexMesh read_vtu(const Source& src)
@@ -278,10 +363,8 @@ HexMesh read_vtu(const Source& src)
         src.fail(tag->begin,
                  "not a VTK UnstructuredGrid file (type is " + shown(type.value_or("")) + ")");
     }
-    const std::size_t appended = text.find("<AppendedData");
-    if (appended != std::string_view::npos) {
-        src.fail(appended, "binary/appended .vtu data is not supported (save as ASCII)");
-    }
+    const VtuBinary binary = binary_storage(src, *tag);
+    const Source xml{text.substr(0, std::min(text.size(), text.find("<AppendedData"))), src.name};
 
     HexMesh mesh;
     std::vector<std::size_t> hex_pos;
@@ -290,7 +373,7 @@ HexMesh read_vtu(const Source& src)
     std::optional<VtuPiece> piece;
     std::string_view section;
     std::size_t pos = tag->end;
-    while ((tag = next_tag(src, pos))) {
+    while ((tag = next_tag(xml, pos))) {
         pos = tag->end;
         const std::string_view name = tag->name;
         if (name == "Piece") {
@@ -313,12 +396,13 @@ HexMesh read_vtu(const Source& src)
                    name == "CellData" || name == "FieldData") {
             if (!tag->is_self_closing) section = tag->is_end ? std::string_view() : name;
         } else if (name == "DataArray" && !tag->is_end) {
-            const std::optional<std::string_view> format = attribute(*tag, "format");
-            if (!format || *format != "ascii") {
-                src.fail(tag->begin, "binary/appended .vtu data is not supported (format is " +
-                                         shown(format.value_or("")) + ", save as ASCII)");
+            const std::string_view format = attribute(*tag, "format").value_or("");
+            if (format != "ascii" && format != "binary" && format != "appended") {
+                src.fail(tag->begin, "DataArray format " + shown(format) +
+                                         ", expected ascii, binary or appended");
             }
-            if (tag->is_self_closing) continue;  // an empty array
+            const bool is_ascii = format == "ascii";
+            if (tag->is_self_closing && is_ascii) continue;  // an empty array
             const std::string_view array = attribute(*tag, "Name").value_or("");
             if (piece && section == "Points") {
                 const std::string_view components =
@@ -327,20 +411,25 @@ HexMesh read_vtu(const Source& src)
                     src.fail(tag->begin, "Points with NumberOfComponents " + shown(components) +
                                              ", expected 3");
                 }
-                auto [values, next] = read_data_array<double>(src, pos, nullptr);
+                auto [values, next] = is_ascii
+                                          ? read_data_array<double>(xml, pos, nullptr)
+                                          : read_binary_array<double>(xml, *tag, format, binary);
                 piece->points = std::move(values);
                 pos = next;
             } else if (piece && section == "Cells" &&
                        (array == "connectivity" || array == "offsets" || array == "types")) {
                 std::vector<std::size_t>* positions = array == "types" ? &piece->type_pos : nullptr;
                 if (positions) positions->clear();
-                auto [values, next] = read_data_array<long long>(src, pos, positions);
+                auto [values, next] = is_ascii
+                                          ? read_data_array<long long>(xml, pos, positions)
+                                          : read_binary_array<long long>(xml, *tag, format, binary);
+                if (positions && !is_ascii) positions->assign(values.size(), tag->begin);
                 if (array == "connectivity") piece->connectivity = std::move(values);
                 if (array == "offsets") piece->offsets = std::move(values);
                 if (array == "types") piece->types = std::move(values);
                 pos = next;
-            } else {
-                const std::size_t end = text.find("</DataArray", pos);
+            } else if (!tag->is_self_closing) {
+                const std::size_t end = xml.text.find("</DataArray", pos);
                 if (end == std::string_view::npos) src.fail(tag->begin, "unterminated DataArray");
                 pos = end;
             }
@@ -351,47 +440,120 @@ HexMesh read_vtu(const Source& src)
     return mesh;
 }
 
-void write_vtu(Writer& out, const HexMesh& mesh, const std::vector<CellField>& fields)
+namespace {
+
+template <typename T>
+std::string_view bytes_of(const std::vector<T>& values)
+{
+    return {reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T)};
+}
+
+/// Writes DataArrays, inline as ASCII or into the appended block as raw binary.
+class VtuArrays {
+public:
+    VtuArrays(Writer& out, bool binary) : out_(out), binary_(binary) {}
+
+    /// An array of `components` values per tuple, written `per_line` values a line in ASCII.
+    template <typename T>
+    void write(std::string_view type,
+               const std::string& name,
+               int components,
+               const std::vector<T>& values,
+               int per_line = 0)
+    {
+        out_ << "        <DataArray type=\"" << type << "\" Name=\"" << name << '"';
+        if (components > 1) out_ << " NumberOfComponents=\"" << components << '"';
+        if (per_line == 0) per_line = components;
+        if (binary_) {
+            out_ << " format=\"appended\" offset=\"" << appended_.size() << "\"/>\n";
+            appended_ += encode_vtu_array(bytes_of(values), layout);
+            return;
+        }
+        out_ << " format=\"ascii\">\n";
+        for (std::size_t i = 0; i < values.size(); i += per_line) {
+            out_ << "         ";
+            for (int c = 0; c < per_line; ++c) out_ << ' ' << widen(values[i + c]);
+            out_ << '\n';
+        }
+        out_ << "        </DataArray>\n";
+    }
+
+    void write(const DataArray& array, std::size_t i)
+    {
+        if (array.is_real) {
+            write("Float64", xml_name(array.name, i), 1, array.reals);
+        } else {
+            write("Int32", xml_name(array.name, i), 1, array.integers);
+        }
+    }
+
+    void finish()
+    {
+        if (!binary_) return;
+        out_ << "  <AppendedData encoding=\"raw\">\n   _";
+        out_ << std::string_view(appended_);
+        out_ << "\n  </AppendedData>\n";
+    }
+
+    static constexpr VtuBinaryLayout layout{.header_64 = true, .zlib = true};
+
+private:
+    static double widen(double x) { return x; }
+
+    static long long widen(long long x) { return x; }
+
+    static long long widen(int x) { return x; }
+
+    static long long widen(std::uint8_t x) { return x; }
+
+    Writer& out_;
+    bool binary_;
+    std::string appended_;
+};
+
+void write_data(VtuArrays& arrays,
+                Writer& out,
+                std::string_view section,
+                const std::vector<DataArray>& data)
+{
+    if (data.empty()) return;
+    out << "      <" << section << " Scalars=\"" << xml_name(data[0].name, 0) << "\">\n";
+    for (std::size_t i = 0; i < data.size(); ++i) arrays.write(data[i], i);
+    out << "      </" << section << ">\n";
+}
+
+}  // namespace
+
+void write_vtu(Writer& out, const HexMesh& mesh, const MeshData& data)
 {
     const auto n_hexes = static_cast<long long>(mesh.hexes.size());
     out << "<?xml version=\"1.0\"?>\n"
-           "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-           "  <UnstructuredGrid>\n"
-           "    <Piece NumberOfPoints=\""
-        << mesh.points.size() << "\" NumberOfCells=\"" << n_hexes << "\">\n";
-    out << "      <Points>\n"
-           "        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" "
-           "format=\"ascii\">\n";
-    for (const Vec3& p : mesh.points) {
-        out << "          ";
-        write_point(out, p);
-        out << '\n';
-    }
-    out << "        </DataArray>\n      </Points>\n      <Cells>\n"
-           "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-    for (const auto& hex : mesh.hexes) {
-        out << "         ";
-        for (const int v : hex) out << ' ' << v;
-        out << '\n';
-    }
-    out << "        </DataArray>\n"
-           "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-    for (long long h = 0; h < n_hexes; ++h) out << "          " << 8 * (h + 1) << '\n';
-    out << "        </DataArray>\n"
-           "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-    for (long long h = 0; h < n_hexes; ++h) out << "          12\n";
-    out << "        </DataArray>\n      </Cells>\n";
-    if (!fields.empty()) {
-        out << "      <CellData Scalars=\"" << xml_name(fields[0].name, 0) << "\">\n";
-        for (std::size_t f = 0; f < fields.size(); ++f) {
-            out << "        <DataArray type=\"Int32\" Name=\"" << xml_name(fields[f].name, f)
-                << "\" format=\"ascii\">\n";
-            for (const int value : fields[f].values) out << "          " << value << '\n';
-            out << "        </DataArray>\n";
-        }
-        out << "      </CellData>\n";
-    }
-    out << "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+           "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+           "header_type=\"UInt64\"";
+    if (data.binary) out << " compressor=\"vtkZLibDataCompressor\"";
+    out << ">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" << mesh.points.size()
+        << "\" NumberOfCells=\"" << n_hexes << "\">\n";
+    VtuArrays arrays(out, data.binary);
+    std::vector<double> xyz;
+    xyz.reserve(3 * mesh.points.size());
+    for (const Vec3& p : mesh.points) xyz.insert(xyz.end(), {p[0], p[1], p[2]});
+    out << "      <Points>\n";
+    arrays.write("Float64", "Points", 3, xyz);
+    out << "      </Points>\n      <Cells>\n";
+    std::vector<long long> connectivity, offsets(mesh.hexes.size());
+    connectivity.reserve(8 * mesh.hexes.size());
+    for (const auto& hex : mesh.hexes)
+        connectivity.insert(connectivity.end(), hex.begin(), hex.end());
+    for (long long h = 0; h < n_hexes; ++h) offsets[h] = 8 * (h + 1);
+    arrays.write("Int64", "connectivity", 1, connectivity, 8);
+    arrays.write("Int64", "offsets", 1, offsets);
+    arrays.write("UInt8", "types", 1, std::vector<std::uint8_t>(mesh.hexes.size(), vtk_hexahedron));
+    out << "      </Cells>\n";
+    write_data(arrays, out, "PointData", data.points);
+    write_data(arrays, out, "CellData", data.cells);
+    out << "    </Piece>\n  </UnstructuredGrid>\n";
+    arrays.finish();
+    out << "</VTKFile>\n";
 }
 
 }  // namespace skelhex::detail

@@ -1,0 +1,58 @@
+// Copyright (c) 2026 the skelhex authors
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "skelhex/stages/hex_origins.h"
+
+#include "skelhex/core/assert.h"
+
+namespace skelhex {
+
+namespace {
+
+HexOrigin origin_of(const HexLabel& label, const std::vector<SkeletonArc>& arcs)
+{
+    if (label.block != no_index) return {HexPart::junction_block, label.block, label.level};
+    SKH_ASSERT(label.arc >= 0 && label.arc < static_cast<int>(arcs.size()));
+    const int n_slabs = static_cast<int>(arcs[label.arc].nodes.size()) - 1;
+    const bool is_cap = label.slab < 0 || label.slab >= n_slabs;
+    return {is_cap ? HexPart::terminal_cap : HexPart::arc_tube, label.arc, label.level};
+}
+
+}  // namespace
+
+std::vector<HexOrigin> structure_origins(const TubularStructure& structure)
+{
+    std::vector<HexOrigin> origin;
+    origin.reserve(structure.labels.size());
+    for (const HexLabel& label : structure.labels)
+        origin.push_back(origin_of(label, structure.arcs));
+    return origin;
+}
+
+std::vector<HexOrigin> pillowed_origins(const std::vector<HexOrigin>& origin,
+                                        const PillowResult& pillowed)
+{
+    SKH_ASSERT(origin.size() + pillowed.layer_owner.size() == pillowed.mesh.hexes.size());
+    std::vector<HexOrigin> out = origin;
+    for (const int owner : pillowed.layer_owner) {
+        out.push_back({HexPart::pillow_layer, no_index, origin[owner].level});
+    }
+    return out;
+}
+
+std::vector<HexOrigin> refined_origins(const std::vector<HexOrigin>& origin,
+                                       const RefinedMesh& refined)
+{
+    // refine_fitted splits as refine_structure does: the children of hex h are 8h .. 8h + 7.
+    const int n_levels = refined.stats.n_levels;
+    SKH_ASSERT(refined.mesh.hexes.size() == origin.size() << (3 * n_levels));
+    std::vector<HexOrigin> out;
+    out.reserve(refined.mesh.hexes.size());
+    for (std::size_t h = 0; h < refined.mesh.hexes.size(); ++h) {
+        HexOrigin o = origin[h >> (3 * n_levels)];
+        o.level += n_levels;
+        out.push_back(o);
+    }
+    return out;
+}
+
+}  // namespace skelhex
