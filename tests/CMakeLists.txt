@@ -107,6 +107,24 @@ if(TARGET skelhex_python)
   set_tests_properties(python.module PROPERTIES LABELS python TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
 
+# The field's own readers on CACTUS in every format skelhex writes: meshio (every format, its
+# counts, fields and sets), Gmsh's API (.msh physical groups), VTK (.vtu cell data, and
+# vtkMeshQuality's scaled Jacobian against skelhex's on CACTUS and the shared reference meshes).
+# Label python: the Release pass of scripts/test.sh runs them, not the sanitizer pass (they
+# test the files, not the memory safety of the code that wrote them). A missing package skips.
+set(readers_dir ${CMAKE_CURRENT_BINARY_DIR}/readers)
+add_test(NAME readers.mesh_cactus
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readers/mesh_cactus.py
+          $<TARGET_FILE:skelhex_cli> ${PROJECT_SOURCE_DIR}/../shared/data ${readers_dir})
+set_tests_properties(readers.mesh_cactus PROPERTIES FIXTURES_SETUP cactus_files LABELS "python;readers" TIMEOUT 300)
+foreach(reader meshio gmsh vtk)
+  add_test(NAME readers.${reader}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readers/read_with_${reader}.py ${readers_dir}
+            $<TARGET_FILE:skelhex_cli> ${PROJECT_SOURCE_DIR}/../shared/data)
+  set_tests_properties(readers.${reader} PROPERTIES FIXTURES_REQUIRED cactus_files
+                       LABELS "python;readers" SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()
+
 # cmake --install into a fresh prefix, then a project outside the tree that finds it with
 # find_package(skelhex CONFIG) builds and runs the README's library example (tests/consumer);
 # the installed command line runs, and so does the installed Python module when it is built.
