@@ -6,6 +6,7 @@ of each format and layout the reader knows (run it after changing it)."""
 import os
 import shutil
 import struct
+import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TETRA_V = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
@@ -95,6 +96,36 @@ def skeleton_seeds():
     }
 
 
+def binary_vtu_seed():
+    """The cube as skelhex writes .vtu: raw appended arrays, UInt64 headers, zlib blocks."""
+    arrays = [("Float64", "Points", 3, struct.pack("<24d", *[c for p in CUBE_V for c in p])),
+              ("Int64", "connectivity", 1, struct.pack("<8q", *HEX)),
+              ("Int64", "offsets", 1, struct.pack("<q", 8)), ("UInt8", "types", 1, bytes([12]))]
+    xml, appended = [], b""
+    for type_, name, components, raw in arrays:
+        block = zlib.compress(raw)
+        xml.append('<DataArray type="%s" Name="%s" NumberOfComponents="%d" format="appended" '
+                   'offset="%d"/>' % (type_, name, components, len(appended)))
+        appended += struct.pack("<4Q", 1, len(raw), len(raw), len(block)) + block
+    head = text(['<VTKFile type="UnstructuredGrid" version="1.0" byte_order="LittleEndian" '
+                 'header_type="UInt64" compressor="vtkZLibDataCompressor">', "<UnstructuredGrid>",
+                 '<Piece NumberOfPoints="8" NumberOfCells="1">', "<Points>", xml[0], "</Points>",
+                 "<Cells>"] + xml[1:] + ["</Cells>", "</Piece>", "</UnstructuredGrid>",
+                                         '<AppendedData encoding="raw">'])
+    return head.encode() + b"_" + appended + b"\n</AppendedData>\n</VTKFile>\n"
+
+
+def binary_msh_seed():
+    """The cube in Gmsh 4.1 binary: one node block, a quad and a hex block."""
+    nodes = struct.pack("<4Q", 1, 8, 1, 8) + struct.pack("<3iQ", 3, 1, 0, 8)
+    nodes += struct.pack("<8Q", *range(1, 9)) + struct.pack("<24d", *[c for p in CUBE_V for c in p])
+    elements = struct.pack("<4Q", 2, 2, 1, 2) + struct.pack("<3iQ", 2, 1, 3, 1) + struct.pack("<5Q", 1, 1, 2, 3, 4)
+    elements += struct.pack("<3iQ", 3, 1, 5, 1) + struct.pack("<9Q", 2, *[i + 1 for i in HEX])
+    return (b"$MeshFormat\n4.1 1 8\n" + struct.pack("<i", 1) + b"\n$EndMeshFormat\n"
+            b"$PhysicalNames\n1\n3 1 \"volume\"\n$EndPhysicalNames\n"
+            b"$Nodes\n" + nodes + b"\n$EndNodes\n$Elements\n" + elements + b"\n$EndElements\n")
+
+
 def hex_seeds():
     points = ["%g %g %g" % p for p in CUBE_V]
     medit = text(["MeshVersionFormatted 1", "Dimension 3", "Vertices", "8"] +
@@ -136,11 +167,19 @@ def hex_seeds():
                  ["$EndNodes", "$Elements", "2", "1 15 2 0 1 10",
                   "2 5 2 0 1 " + " ".join(str(i + 10) for i in HEX), "$EndElements",
                   "$ElementData", "1", "\"a\"", "$EndElementData"])
+    vtu_binary = binary_vtu_seed()
+    msh_binary = binary_msh_seed()
+    inp = text(["** one hex", "*HEADING", "cube", "*NODE"] +
+               ["%d, %s" % (i + 1, p.replace(" ", ", ")) for i, p in enumerate(points)] +
+               ["*ELEMENT, TYPE=C3D8, ELSET=all", "1, " + ", ".join(str(i + 1) for i in HEX[:4]) + ",",
+                ", ".join(str(i + 1) for i in HEX[4:]), "*NSET, NSET=wall", "1, 2, 3",
+                "*SURFACE, NAME=wall, TYPE=ELEMENT", "1, S1"])
     return {
+        "hex_inp": {"cube.inp": inp},
         "hex_mesh": {"cube.mesh": medit},
         "hex_vtk": {"classic.vtk": vtk, "offsets.vtk": vtk51},
-        "hex_vtu": {"cube.vtu": vtu},
-        "hex_msh": {"v41.msh": msh41, "v22.msh": msh22},
+        "hex_vtu": {"cube.vtu": vtu, "appended_zlib.vtu": vtu_binary},
+        "hex_msh": {"v41.msh": msh41, "v22.msh": msh22, "v41_binary.msh": msh_binary},
     }
 
 
