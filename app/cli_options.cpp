@@ -103,6 +103,10 @@ void declare_options(CLI::App& app, CommandLine& line)
     quality->add_option(
         "-o,--output", line.quality.output,
         "Write the mesh with its scaled Jacobian per hex and its boundary (any hex mesh format)");
+    CLI::Option* quality_ascii =
+        quality->add_flag("--ascii", line.quality.ascii, "Write -o .vtu as ASCII (binary by default)");
+    quality->add_flag("--binary", line.quality.binary, "Write -o .msh as Gmsh 4.1 binary")
+        ->excludes(quality_ascii);
     quality->add_option("--surface", line.quality.surface, "Reference surface for the two-sided distance");
     quality->add_option("--json", line.quality.json, "Write the report as JSON to this file");
     quality->add_option("--samples", line.quality.n_samples, "Surface samples per side for the distance")

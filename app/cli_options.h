@@ -17,6 +17,8 @@ struct QualityCommand {
     std::string surface;
     std::string json;
     std::string output;  ///< the mesh again, with its per-hex scaled Jacobian and boundary
+    bool ascii = false;
+    bool binary = false;
     int n_samples = 200000;
     std::optional<double> min_sj;
     int threads = 0;  ///< 0: hardware concurrency

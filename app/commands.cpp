@@ -60,6 +60,13 @@ RepairedSurface load_surface(const std::string& path)
     return surface;
 }
 
+HexMeshWriteOptions encoding_options(bool ascii, bool binary)
+{
+    return {.encoding = ascii    ? MeshEncoding::ascii
+                        : binary ? MeshEncoding::binary
+                                 : MeshEncoding::standard};
+}
+
 CheckedSkeleton load_skeleton(const std::string& path)
 {
     SkeletonRead read = read_skeleton(path);
@@ -74,9 +81,7 @@ CheckedSkeleton load_skeleton(const std::string& path)
 int run_mesh(const MeshCommand& command)
 {
     set_thread_count(command.threads);
-    const HexMeshWriteOptions write_options{.encoding = command.ascii    ? MeshEncoding::ascii
-                                                        : command.binary ? MeshEncoding::binary
-                                                                         : MeshEncoding::standard};
+    const HexMeshWriteOptions write_options = encoding_options(command.ascii, command.binary);
     check_hex_mesh_output(command.output, write_options);
     if (!command.boundary_out.empty()) check_boundary_output(command.boundary_out);
     if (!command.stats.empty()) check_can_write(command.stats);
@@ -162,7 +167,8 @@ int run_quality(const QualityCommand& command)
 {
     set_thread_count(command.threads);
     if (!command.json.empty()) check_can_write(command.json);
-    if (!command.output.empty()) check_hex_mesh_output(command.output);
+    const HexMeshWriteOptions write_options = encoding_options(command.ascii, command.binary);
+    if (!command.output.empty()) check_hex_mesh_output(command.output, write_options);
     Timer timer;
     const HexMesh mesh = read_hex_mesh(command.mesh);
     log_info("mesh " + command.mesh + ": " + std::to_string(mesh.hexes.size()) + " hexes");
@@ -175,7 +181,9 @@ int run_quality(const QualityCommand& command)
     }
     std::cout << quality_report_text(report);
     if (!command.json.empty()) write_text_file(command.json, quality_report_json(report));
-    if (!command.output.empty()) write_hex_mesh(command.output, mesh, describe_hex_mesh(mesh));
+    if (!command.output.empty()) {
+        write_hex_mesh(command.output, mesh, describe_hex_mesh(mesh), write_options);
+    }
     log_info("quality measured in " + std::to_string(timer.seconds()) + " s");
     if (command.min_sj && report.min_sj <= *command.min_sj) {
         log_error(command.mesh + ": " + hexes_at_or_below_text(mesh, *command.min_sj) +

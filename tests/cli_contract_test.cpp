@@ -101,6 +101,12 @@ TEST(CliContract, every_path_ends_with_the_readmes_exit_code_and_a_one_line_mess
         // Outputs that cannot be written, found before the work.
         {"mesh " + surface + " -o " + test::quoted(dir / "out.xyz"), 2, error + "cannot write"},
         {"mesh " + surface + " -o " + test::quoted(dir / "no" / "out.mesh"), 2, error + "cannot write"},
+        {"mesh " + surface + o + " --binary", 2, error + "cannot write " + out + ": .mesh is a text format", out},
+        {"mesh " + surface + o + " --boundary-out " + test::quoted(dir / "skin.stl"), 2,
+         error + "cannot write " + (dir / "skin.stl").string() + ": unknown boundary extension", out},
+        {"mesh " + surface + o + " --ascii --binary", 1, error + "--ascii excludes --binary"},
+        {"quality " + surface + " -o " + test::quoted(dir / "q.inp") + " --binary", 2,
+         error + "cannot write " + (dir / "q.inp").string() + ": .inp is a text format"},
         // The resource guard stops after gridding.
         {"mesh " + surface + " " + skeleton + o + " --max-hexes 10", 2,
          error + example_surface.string() + ": the mesh would have ", out},
