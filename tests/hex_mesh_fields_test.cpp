@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The fields of a final mesh, the binary and Abaqus layouts, and the boundary output.
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "fixtures.h"
 #include "skelhex/core/error.h"
 #include "skelhex/io/hex_mesh_io.h"
+#include "skelhex/pipeline.h"
 #include "skelhex/quality/describe_hex_mesh.h"
 #include "skelhex/stages/hex_origins.h"
 
@@ -298,6 +300,49 @@ TEST(HexOrigins, parts_follow_the_labels_through_pillow_and_refinement)
         EXPECT_EQ(children[h].part, padded[h / 8].part) << h;
         EXPECT_EQ(children[h].level, padded[h / 8].level + 1) << h;
     }
+}
+
+std::array<int, 4> part_counts(const HexMeshFields& fields)
+{
+    std::array<int, 4> counts{};
+    for (const HexOrigin& o : fields.origin) ++counts[static_cast<int>(o.part)];
+    return counts;
+}
+
+// The example has one arc, closed by a cap at each end: tubes, caps and the pillow layer.
+TEST(HexMeshFields, the_pipeline_returns_the_fields_of_its_final_mesh)
+{
+    const test::Example example = test::bent_tube();
+    const PipelineResult r = run_pipeline(example.surface, example.skeleton);
+    const HexMesh& mesh = r.mesh();
+    ASSERT_EQ(r.fields.origin.size(), mesh.hexes.size());
+    ASSERT_EQ(r.fields.scaled_jacobian.size(), mesh.hexes.size());
+    ASSERT_EQ(r.fields.on_boundary.size(), mesh.points.size());
+    EXPECT_EQ(static_cast<int>(r.fields.boundary.size()), r.quality.boundary.n_quads);
+    const double min_sj =
+        *std::min_element(r.fields.scaled_jacobian.begin(), r.fields.scaled_jacobian.end());
+    EXPECT_DOUBLE_EQ(min_sj, r.quality.min_sj);
+    const std::array<int, 4> counts = part_counts(r.fields);
+    EXPECT_EQ(counts[static_cast<int>(HexPart::junction_block)], 0);
+    EXPECT_GT(counts[static_cast<int>(HexPart::arc_tube)], 0);
+    EXPECT_GT(counts[static_cast<int>(HexPart::terminal_cap)], 0);
+    EXPECT_EQ(counts[static_cast<int>(HexPart::pillow_layer)],
+              static_cast<int>(r.pillowed.layer_owner.size()));
+    for (const HexOrigin& o : r.fields.origin) {
+        EXPECT_EQ(o.level, 2);
+        if (o.part != HexPart::pillow_layer) {
+            EXPECT_EQ(o.index, 0);
+        }
+    }
+
+    // One level finer, by refinement of the fitted mesh: every hex has 8 children of its part.
+    PipelineOptions finer;
+    finer.level = 3;
+    const PipelineResult f = run_pipeline(example.surface, example.skeleton, finer);
+    ASSERT_EQ(f.fields.origin.size(), f.mesh().hexes.size());
+    const std::array<int, 4> fine_counts = part_counts(f.fields);
+    for (int part = 0; part < 4; ++part) EXPECT_EQ(fine_counts[part], 8 * counts[part]) << part;
+    for (const HexOrigin& o : f.fields.origin) EXPECT_EQ(o.level, 3);
 }
 
 }  // namespace
