@@ -51,9 +51,23 @@ void declare_options(CLI::App& app, CommandLine& line)
     app.fallthrough();  // -q and -v after the subcommand too
 
     CLI::App* mesh = app.add_subcommand("mesh", "Mesh a surface with hexahedra (skeleton optional: extracted when absent)");
-    mesh->add_option("SURFACE", line.mesh.surface, "Closed triangle surface (.obj, .off, .ply, .stl)")
-        ->required();
-    mesh->add_option("SKELETON", line.mesh.skeleton, "Curve-skeleton (.skel, .cg, .cgr, polyline .obj)");
+    mesh->add_option("SURFACE", line.mesh.surface, "Closed triangle surface (.obj, .off, .ply, .stl, .vtp, .vtk)");
+    mesh->add_option("SKELETON", line.mesh.skeleton, "Curve-skeleton (.skel, .cg, .cgr, polyline .obj, .swc, VMTK centerline .vtp)");
+    mesh->add_option("--from-skeleton", line.mesh.from_skeleton,
+                     "Mesh the tubes of this skeleton's radii instead of a surface (no SURFACE then)");
+    mesh->add_option("--surface-out", line.mesh.surface_out,
+                     "With --from-skeleton: write the tube surface (.obj, .off, .ply, .stl)");
+    mesh->callback([&command = line.mesh] {
+        if (command.from_skeleton.empty() && command.surface.empty()) {
+            throw CLI::RequiredError("SURFACE (or --from-skeleton SKELETON)");
+        }
+        if (!command.from_skeleton.empty() && !command.surface.empty()) {
+            throw CLI::ValidationError("--from-skeleton", "takes the place of SURFACE and SKELETON: give none of them");
+        }
+        if (!command.surface_out.empty() && command.from_skeleton.empty()) {
+            throw CLI::ValidationError("--surface-out", "needs --from-skeleton");
+        }
+    });
     mesh->add_option("-o,--output", line.mesh.output, "Hex mesh to write (.mesh, .vtk, .vtu, .msh)")->required();
     mesh->add_option("-l,--level", line.mesh.level, "Uniform 2x2x2 splits of the coarse structure")
         ->check(CLI::Range(0, 5))
@@ -104,9 +118,9 @@ void declare_options(CLI::App& app, CommandLine& line)
     line.quality_app = quality;
 
     CLI::App* check = app.add_subcommand("check", "Validate (and repair) a surface and a skeleton");
-    check->add_option("SURFACE", line.check.surface, "Closed triangle surface (.obj, .off, .ply, .stl)")
+    check->add_option("SURFACE", line.check.surface, "Closed triangle surface (.obj, .off, .ply, .stl, .vtp, .vtk)")
         ->required();
-    check->add_option("SKELETON", line.check.skeleton, "Curve-skeleton (.skel, .cg, .cgr, polyline .obj)");
+    check->add_option("SKELETON", line.check.skeleton, "Curve-skeleton (.skel, .cg, .cgr, polyline .obj, .swc, .vtp)");
     check->add_option("-o,--output", line.check.repaired, "Write the repaired surface to this file");
     line.check_app = check;
 }

@@ -40,10 +40,12 @@ struct DistanceLimit {
 /// "0.3" or "5%" (a finite number >= 0, then optionally %), or nothing.
 std::optional<DistanceLimit> parse_distance_limit(const std::string& text);
 
-/// `skelhex mesh SURFACE [SKELETON] -o OUT`
+/// `skelhex mesh SURFACE [SKELETON] -o OUT` or `skelhex mesh --from-skeleton SKELETON -o OUT`
 struct MeshCommand {
     std::string surface;
     std::string skeleton;
+    std::string from_skeleton;  ///< a skeleton whose tubes make the surface
+    std::string surface_out;    ///< where to write that surface
     std::string output;
     int level = 2;
     bool no_pillow = false;

@@ -3,6 +3,10 @@
 #include "commands.h"
 
 #include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <tuple>
+#include <utility>
 #include <iomanip>
 #include <iostream>
 #include <optional>
@@ -24,6 +28,7 @@
 #include "skelhex/mesh/skeleton_scale.h"
 #include "skelhex/mesh/surface_index.h"
 #include "skelhex/mesh/surface_repair.h"
+#include "skelhex/mesh/tube_surface.h"
 #include "skelhex/pipeline.h"
 #include "skelhex/quality/quality_report.h"
 #include "skelhex/stages/move_nodes_inside.h"
@@ -68,6 +73,33 @@ CheckedSkeleton load_skeleton(const std::string& path)
     return checked;
 }
 
+void check_surface_output(const std::string& path)
+{
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl") {
+        throw IoError(path + ": cannot write surface format '" + ext + "' (use .obj, .off, .ply or .stl)");
+    }
+    check_can_write(path);
+}
+
+/// The tubes of a skeleton's radii as the surface to mesh, with the skeleton they came from.
+std::pair<RepairedSurface, Skeleton> surface_from_skeleton(const MeshCommand& command)
+{
+    Timer timer;
+    const Skeleton skeleton = about_file(command.from_skeleton, [&] {
+        return with_known_radii(load_skeleton(command.from_skeleton).skeleton);
+    });
+    const TriMesh tubes = about_file(command.from_skeleton, [&] { return tube_surface(skeleton); });
+    RepairedSurface surface = about_file(command.from_skeleton, [&] { return repair_surface(tubes); });
+    for (const auto& repair : surface.repairs) log_warning(command.from_skeleton + ": tube surface repaired: " + repair);
+    log_info("tube surface of " + command.from_skeleton + ": " + std::to_string(surface.mesh.points.size()) +
+             " points, " + std::to_string(surface.mesh.triangles.size()) + " triangles (" +
+             fixed_text(timer.seconds(), 2) + " s)");
+    if (!command.surface_out.empty()) write_tri_mesh(command.surface_out, surface.mesh);
+    return {std::move(surface), skeleton};
+}
+
 }  // namespace
 
 int run_mesh(const MeshCommand& command)
@@ -75,9 +107,17 @@ int run_mesh(const MeshCommand& command)
     set_thread_count(command.threads);
     check_hex_mesh_output(command.output);
     if (!command.stats.empty()) check_can_write(command.stats);
-    const RepairedSurface surface = load_surface(command.surface);
+    if (!command.surface_out.empty()) check_surface_output(command.surface_out);
+    const bool from_skeleton = !command.from_skeleton.empty();
+    RepairedSurface surface;
     std::optional<Skeleton> skeleton;
-    if (!command.skeleton.empty()) skeleton = load_skeleton(command.skeleton).skeleton;
+    if (from_skeleton) {
+        std::tie(surface, skeleton) = surface_from_skeleton(command);
+    } else {
+        surface = load_surface(command.surface);
+        if (!command.skeleton.empty()) skeleton = load_skeleton(command.skeleton).skeleton;
+    }
+    const std::string& surface_name = from_skeleton ? command.from_skeleton : command.surface;
     PipelineOptions options;
     options.level = command.level;
     options.use_pillow = !command.no_pillow;
@@ -86,7 +126,7 @@ int run_mesh(const MeshCommand& command)
     options.report_distance.n_samples = command.n_samples;
     options.max_hexes = command.max_hexes;
     // Errors of the pipeline are the skeleton's when one is given, else the surface's.
-    const std::string& blamed = skeleton ? command.skeleton : command.surface;
+    const std::string& blamed = from_skeleton ? command.from_skeleton : (skeleton ? command.skeleton : command.surface);
     const PipelineResult result = [&] {
         try {
             return about_file(blamed, [&] {
@@ -97,7 +137,7 @@ int run_mesh(const MeshCommand& command)
                 });
             });
         } catch (const TooManyHexes& e) {
-            throw InputError(command.surface + ": the mesh would have " +
+            throw InputError(surface_name + ": the mesh would have " +
                              std::to_string(e.n_hexes) + " hexes after gridding (level " +
                              std::to_string(e.level) + "), more than --max-hexes " +
                              std::to_string(e.limit) + ": lower --level or raise --max-hexes");

@@ -10,11 +10,16 @@ add_library(skelhex_fuzz_readers STATIC
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/hex_mesh_io.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/input_file.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/skeleton_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/swc_io.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/tri_mesh_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/vtk_centerlines.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/vtk_legacy_polydata.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/vtk_surface.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/vtk_xml_polydata.cpp
 )
 target_include_directories(skelhex_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_features(skelhex_fuzz_readers PUBLIC cxx_std_20)
-target_link_libraries(skelhex_fuzz_readers PUBLIC Eigen3::Eigen)
+target_link_libraries(skelhex_fuzz_readers PUBLIC Eigen3::Eigen ZLIB::ZLIB)
 target_compile_options(skelhex_fuzz_readers PUBLIC
   -fsanitize=fuzzer-no-link,${sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer)
 skelhex_set_warnings(skelhex_fuzz_readers)
@@ -31,10 +36,10 @@ function(skelhex_add_fuzzer name source extension)
   add_dependencies(skelhex_fuzzers fuzz_${name})
 endfunction()
 
-foreach(format obj off ply stl)
+foreach(format obj off ply stl vtp vtk)
   skelhex_add_fuzzer(surface_${format} surface_fuzzer.cpp .${format})
 endforeach()
-foreach(format skel cg cgr obj)
+foreach(format skel cg cgr obj swc vtp)
   skelhex_add_fuzzer(skeleton_${format} skeleton_fuzzer.cpp .${format})
 endforeach()
 foreach(format mesh vtk vtu msh)

@@ -6,6 +6,8 @@ of each format and layout the reader knows (run it after changing it)."""
 import os
 import shutil
 import struct
+import zlib
+import base64
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TETRA_V = [(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1)]
@@ -95,6 +97,80 @@ def skeleton_seeds():
     }
 
 
+def vtp_block(data, zlib_header, header="<I"):
+    """An array's bytes as VTK writes them: a size header, or zlib block sizes and one block."""
+    if not zlib_header:
+        return struct.pack(header, len(data)) + data
+    packed = zlib.compress(data)
+    return struct.pack(header[0] + header[1:] * 4, 1, len(data), len(data), len(packed)) + packed
+
+
+def vtp(points, arrays, encoding, zlib_header=False, header="<I", extra_point_data=""):
+    """A PolyData file of TETRA_V and the cell arrays (section, connectivity, offsets)."""
+    blocks, tags = [], []
+    xyz = struct.pack("<%dd" % (3 * len(points)), *[c for p in points for c in p])
+    def array(type_, name, data, ascii_values, components=""):
+        if encoding == "ascii":
+            return '<DataArray type="%s" Name="%s"%s format="ascii">%s</DataArray>' % (
+                type_, name, components, " ".join("%g" % v for v in ascii_values))
+        block = vtp_block(data, zlib_header, header)
+        if encoding == "binary":
+            return '<DataArray type="%s" Name="%s"%s format="binary">%s</DataArray>' % (
+                type_, name, components, base64.b64encode(block).decode())
+        offset = sum(len(b) for b in blocks)
+        blocks.append(base64.b64encode(block) if encoding == "base64" else block)
+        return '<DataArray type="%s" Name="%s"%s format="appended" offset="%d"/>' % (
+            type_, name, components, offset)
+    body = '<Points>%s</Points>' % array("Float64", "Points", xyz, [c for p in points for c in p],
+                                         ' NumberOfComponents="3"')
+    counts = ""
+    for section, connectivity, offsets in arrays:
+        conn = struct.pack("<%dq" % len(connectivity), *connectivity)
+        offs = struct.pack("<%dq" % len(offsets), *offsets)
+        body += "<%s>%s%s</%s>" % (section, array("Int64", "connectivity", conn, connectivity),
+                                   array("Int64", "offsets", offs, offsets), section)
+        counts += ' NumberOf%s="%d"' % (section, len(offsets))
+    head = ('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0" byte_order="LittleEndian" '
+            'header_type="%s"%s>\n<PolyData><Piece NumberOfPoints="%d"%s>%s%s</Piece></PolyData>\n' % (
+                "UInt64" if header == "<Q" else "UInt32",
+                ' compressor="vtkZLibDataCompressor"' if zlib_header else "", len(points), counts,
+                extra_point_data, body))
+    if encoding in ("ascii", "binary"):
+        return (head + "</VTKFile>\n").encode()
+    return (head + '<AppendedData encoding="%s">_' % ("raw" if encoding == "raw" else "base64")).encode() + \
+        b"".join(blocks) + b"</AppendedData></VTKFile>\n"
+
+
+def vessel_seeds():
+    tris = [c for f in TETRA_F for c in f]
+    polys = [("Polys", tris[:9] + [1, 2, 3, 3], [3, 6, 9, 13])]
+    lines = [("Lines", [0, 1, 2, 0, 1, 3], [3, 6])]
+    radius = ('<PointData><DataArray type="Float64" Name="MaximumInscribedSphereRadius" '
+              'format="ascii">0.5 0.5 0.25 0.25</DataArray></PointData>')
+    legacy = "# vtk DataFile Version 3.0\ntetra\n%s\nDATASET POLYDATA\nPOINTS 4 float\n"
+    legacy_ascii = (legacy % "ASCII") + text(["%g %g %g" % p for p in TETRA_V] + ["POLYGONS 4 16"] +
+                                              ["3 %d %d %d" % f for f in TETRA_F])
+    legacy_binary = (legacy % "BINARY").encode() + struct.pack(">12f", *[c for p in TETRA_V for c in p]) + \
+        b"\nPOLYGONS 4 16\n" + struct.pack(">16i", *[v for f in TETRA_F for v in (3,) + f]) + b"\n"
+    legacy_51 = ("# vtk DataFile Version 5.1\ntetra\nASCII\nDATASET POLYDATA\nPOINTS 4 double\n" +
+                 text(["%g %g %g" % p for p in TETRA_V]) + "METADATA\nINFORMATION 0\n\n" +
+                 "POLYGONS 5 12\nOFFSETS vtktypeint64\n0 3 6 9 12\nCONNECTIVITY vtktypeint64\n" +
+                 " ".join(str(v) for v in tris) + "\n")
+    swc = text(["# id type x y z radius parent", "1 1 0 0 0 1 -1", "2\t3\t0\t0\t2\t0.5\t1", "",
+                "3 3 1 0 3 0 2", "4 3 -1 0 3 0.5 2 # tip"])
+    swc_zero = text(["0 1 0 0 0 1 -1", "1 3 0 0 0 1 0", "2 3 0 0 2 1 1"])
+    return {
+        "surface_vtp": {"ascii.vtp": vtp(TETRA_V, polys, "ascii"),
+                        "binary_zlib.vtp": vtp(TETRA_V, polys, "binary", True),
+                        "raw_uint64.vtp": vtp(TETRA_V, polys, "raw", False, "<Q"),
+                        "base64_zlib.vtp": vtp(TETRA_V, polys, "base64", True)},
+        "surface_vtk": {"ascii.vtk": legacy_ascii, "binary.vtk": legacy_binary, "v51.vtk": legacy_51},
+        "skeleton_swc": {"tree.swc": swc, "zero_based.swc": swc_zero},
+        "skeleton_vtp": {"centerlines.vtp": vtp(TETRA_V, lines, "ascii", extra_point_data=radius),
+                         "centerlines_zlib.vtp": vtp(TETRA_V, lines, "base64", True, extra_point_data=radius)},
+    }
+
+
 def hex_seeds():
     points = ["%g %g %g" % p for p in CUBE_V]
     medit = text(["MeshVersionFormatted 1", "Dimension 3", "Vertices", "8"] +
@@ -147,7 +223,7 @@ def hex_seeds():
 def main():
     corpus = os.path.join(HERE, "corpus")
     shutil.rmtree(corpus, ignore_errors=True)
-    for seeds in (surface_seeds(), skeleton_seeds(), hex_seeds()):
+    for seeds in (surface_seeds(), skeleton_seeds(), hex_seeds(), vessel_seeds()):
         for target, files in seeds.items():
             os.makedirs(os.path.join(corpus, target))
             for name, data in files.items():

@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libcgal-dev libeigen3-dev libcli11-dev nlohmann-json3-dev libgmp-dev libmpfr-dev libboost-dev
-  libtbb-dev liblbfgspp-dev
+  libtbb-dev liblbfgspp-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang clang-14 libclang-rt-14-dev libfuzzer-14-dev
   python3 python3-numpy python3-scipy

@@ -9,7 +9,12 @@ add_library(skelhex
   skelhex/io/input_file.cpp
   skelhex/io/report_io.cpp
   skelhex/io/skeleton_io.cpp
+  skelhex/io/swc_io.cpp
   skelhex/io/tri_mesh_io.cpp
+  skelhex/io/vtk_centerlines.cpp
+  skelhex/io/vtk_legacy_polydata.cpp
+  skelhex/io/vtk_surface.cpp
+  skelhex/io/vtk_xml_polydata.cpp
   skelhex/mesh/hex_topology.cpp
   skelhex/pipeline.cpp
   skelhex/mesh/skeleton.cpp
@@ -20,6 +25,7 @@ add_library(skelhex
   skelhex/mesh/surface_index.cpp
   skelhex/mesh/surface_repair.cpp
   skelhex/mesh/triangle_bvh.cpp
+  skelhex/mesh/tube_surface.cpp
   skelhex/quality/hex_quality.cpp
   skelhex/quality/quality_report.cpp
   skelhex/stages/boundary_coverage.cpp
@@ -50,6 +56,6 @@ target_include_directories(skelhex PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOUR
 # Position-independent, so that the Python module (a shared object) can link it.
 set_target_properties(skelhex PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_features(skelhex PUBLIC cxx_std_20)
-target_link_libraries(skelhex PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json TBB::tbb)
+target_link_libraries(skelhex PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json TBB::tbb ZLIB::ZLIB)
 target_compile_definitions(skelhex PRIVATE SKELHEX_VERSION="${PROJECT_VERSION}")
 skelhex_set_warnings(skelhex)

@@ -29,6 +29,9 @@ add_executable(skelhex_tests
   tri_mesh_io_test.cpp
   triangle_bvh_test.cpp
   tubular_structure_test.cpp
+  tube_surface_test.cpp
+  swc_io_test.cpp
+  vtk_polydata_io_test.cpp
   surface_index_test.cpp
   threads_test.cpp
   untangle_test.cpp
@@ -39,7 +42,7 @@ target_compile_definitions(skelhex_tests PRIVATE
   SKELHEX_HEXCHECK="${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck"
   SKELHEX_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
   SKELHEX_CLI="$<TARGET_FILE:skelhex_cli>")
-target_link_libraries(skelhex_tests PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(skelhex_tests PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 add_dependencies(skelhex_tests skelhex_cli)
 skelhex_set_warnings(skelhex_tests)
 gtest_discover_tests(skelhex_tests DISCOVERY_TIMEOUT 60)
@@ -123,3 +126,31 @@ set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600 LABELS
 add_test(NAME readme.library_example_compiles
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/readme_example.py ${PROJECT_SOURCE_DIR}/README.md
           ${CMAKE_CURRENT_SOURCE_DIR}/consumer/main.cpp)
+
+# From a centerline alone: the tubes of every skeleton of ../shared/data/vessels (label vessels,
+# seconds each) and of the synthetic shapes (label models), meshed by the CLI with
+# --from-skeleton and checked by hexcheck against the tube surface (tests/check_tube.py).
+set(tube_skeletons
+  "vessels/example_centerline_ICA.swc 0" "vessels/straight_tube.swc 0" "vessels/simple.swc 0"
+  "vessels/Case_test_71_centerlines.vtp 0")
+set(tube_models
+  "synthetic/star3.skel 0" "synthetic/star4.skel 0" "synthetic/star6.skel 0" "synthetic/torus.skel 1"
+  "synthetic/pretzel2.skel 2" "synthetic/tree3.skel 0" "synthetic/humanoid.skel 0" "synthetic/cone.skel 0")
+foreach(entry ${tube_skeletons} ${tube_models})
+  string(REPLACE " " ";" fields "${entry}")
+  list(GET fields 0 skeleton)
+  list(GET fields 1 genus)
+  get_filename_component(name ${skeleton} NAME_WE)
+  if(skeleton MATCHES "^vessels/")
+    set(test_name vessels.from_skeleton_${name})
+    set(labels vessels)
+  else()
+    set(test_name models.from_skeleton_${name})
+    set(labels models)
+  endif()
+  add_test(NAME ${test_name}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_tube.py $<TARGET_FILE:skelhex_cli>
+            ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/tubes
+            ${PROJECT_SOURCE_DIR}/../shared/data/${skeleton} ${genus})
+  set_tests_properties(${test_name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "${labels}")
+endforeach()

@@ -74,7 +74,10 @@ TEST(CliContract, every_path_ends_with_the_readmes_exit_code_and_a_one_line_mess
     std::vector<Case> cases = {
         // Usage: exit 1, CLI11's message on one line.
         {"", 1, error},
-        {"mesh", 1, error + "SURFACE is required"},
+        {"mesh", 1, error},
+        {"mesh" + o, 1, error + "SURFACE (or --from-skeleton SKELETON) is required"},
+        {"mesh --from-skeleton " + skeleton + " " + surface + o, 1, error + "--from-skeleton: takes the place of SURFACE"},
+        {"mesh " + surface + o + " --surface-out " + test::quoted(dir / "s.obj"), 1, error + "--surface-out: needs --from-skeleton"},
         {"mesh " + surface, 1, error + "--output is required"},
         {"quality --no-such-flag " + surface, 1, error},
         {"mesh " + surface + o + " --samples 0", 1, error + "--samples: Value 0 not in range 1 to"},
@@ -102,6 +105,9 @@ TEST(CliContract, every_path_ends_with_the_readmes_exit_code_and_a_one_line_mess
         {"mesh " + surface + " -o " + test::quoted(dir / "out.xyz"), 2, error + "cannot write"},
         {"mesh " + surface + " -o " + test::quoted(dir / "no" / "out.mesh"), 2, error + "cannot write"},
         // The resource guard stops after gridding.
+        {"mesh --from-skeleton " + skeleton + o + " --surface-out " + test::quoted(dir / "s.xyz"), 2,
+         error + (dir / "s.xyz").string() + ": cannot write surface format '.xyz'", out},
+        {"mesh --from-skeleton " + test::quoted(dir / "missing.swc") + o, 2, cannot_read(dir / "missing.swc"), out},
         {"mesh " + surface + " " + skeleton + o + " --max-hexes 10", 2,
          error + example_surface.string() + ": the mesh would have ", out},
         // Success, and the gates that write the mesh but exit 4.

@@ -17,6 +17,8 @@
 #include "skelhex/core/error.h"
 #include "skelhex/io/atomic_file.h"
 #include "skelhex/io/input_file.h"
+#include "skelhex/io/swc_io.h"
+#include "skelhex/io/vtk_polydata.h"
 
 namespace skelhex {
 
@@ -27,7 +29,7 @@ namespace fs = std::filesystem;
 // Far above any real skeleton; keeps a wrong path (a disk image, say) from filling memory.
 constexpr std::uintmax_t max_file_bytes = std::uintmax_t{1} << 30;
 
-constexpr std::string_view supported_read = ".skel, .cg, .cgr, .obj";
+constexpr std::string_view supported_read = ".skel, .cg, .cgr, .obj, .swc, .vtp";
 constexpr std::string_view supported_write = ".skel, .obj";
 
 constexpr std::string_view skel_header = "ID Cx Cy Cz RADIUS #NEIGHBORS NEIGHBORS_LIST";
@@ -675,7 +677,7 @@ std::string output_extension(const fs::path& path)
 std::string skeleton_extension(const fs::path& path)
 {
     const std::string ext = lower_extension(path);
-    if (ext != ".skel" && ext != ".cg" && ext != ".cgr" && ext != ".obj") {
+    if (ext != ".skel" && ext != ".cg" && ext != ".cgr" && ext != ".obj" && ext != ".swc" && ext != ".vtp") {
         const std::string format = ext.empty() ? "no extension" : "unknown format " + excerpt(ext);
         throw IoError(path.string() + ": " + format + " for a skeleton" +
                       " (supported: " + std::string(supported_read) + ")");
@@ -689,7 +691,9 @@ SkeletonRead parse_skeleton(std::string_view text, const std::filesystem::path& 
 {
     const std::string ext = skeleton_extension(name);
     const std::string file = name.string();
+    if (ext == ".vtp") return parse_vtp_centerlines(text, file);
     check_is_text(file, text);
+    if (ext == ".swc") return parse_swc(text, file);
     const std::vector<Line> lines = split_lines(text);
 
     SkeletonRead result;

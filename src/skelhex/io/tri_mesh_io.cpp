@@ -23,6 +23,7 @@
 #include "skelhex/core/error.h"
 #include "skelhex/io/atomic_file.h"
 #include "skelhex/io/input_file.h"
+#include "skelhex/io/vtk_polydata.h"
 
 namespace skelhex {
 namespace {
@@ -973,9 +974,9 @@ std::string stl_bytes(const TriMesh& mesh)
 std::string surface_extension(const std::filesystem::path& path)
 {
     const std::string ext = lower_extension(path);
-    if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl") {
+    if (ext != ".obj" && ext != ".off" && ext != ".ply" && ext != ".stl" && ext != ".vtp" && ext != ".vtk") {
         throw InputError(path.string() + ": unsupported surface format '" + ext +
-                         "' (use .obj, .off, .ply or .stl)");
+                         "' (use .obj, .off, .ply, .stl, .vtp or .vtk)");
     }
     return ext;
 }
@@ -990,6 +991,7 @@ TriMeshRead parse_tri_mesh(std::string_view data, const std::filesystem::path& n
     if (ext == ".obj") return read_obj(file, data);
     if (ext == ".off") return read_off(file, data);
     if (ext == ".ply") return read_ply(file, data);
+    if (ext == ".vtp" || ext == ".vtk") return parse_vtk_surface(data, file, ext == ".vtp");
     return read_stl(file, data);
 }
 
