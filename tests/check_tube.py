@@ -41,7 +41,7 @@ def main():
     out = pathlib.Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     name = pathlib.Path(skeleton).stem
-    mesh, surface, report = out / f"{name}.mesh", out / f"{name}_tubes.obj", out / f"{name}.hexcheck.json"
+    mesh, surface, report = out / f"{name}.mesh", out / f"{name}_tubes.ply", out / f"{name}.hexcheck.json"
     if run([skelhex, "mesh", "--from-skeleton", skeleton, "-o", mesh, "--surface-out", surface]) != 0:
         print("FAILED: skelhex mesh")
         return 1
