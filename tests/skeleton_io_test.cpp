@@ -417,7 +417,7 @@ TEST(SkeletonIo, reports_unknown_extension_listing_supported_ones)
         read_skeleton(path);
         FAIL() << "no IoError";
     } catch (const IoError& e) {
-        EXPECT_NE(std::string(e.what()).find("supported: .skel, .cg, .cgr, .obj"),
+        EXPECT_NE(std::string(e.what()).find("supported: .skel, .cg, .cgr, .obj, .swc, .vtp"),
                   std::string::npos)
             << e.what();
     }

@@ -230,7 +230,7 @@ TEST(VtkPolyDataIo, rejects_broken_files_with_one_line_naming_the_file)
     EXPECT_EQ(surface_error(out_of_range), "bad.vtp: Polys: point id 9 out of range (5 points)");
 
     const std::string appended = appended_vtp({}, false);
-    EXPECT_EQ(surface_error(appended.substr(0, appended.size() - 40)),
+    EXPECT_EQ(surface_error(appended.substr(0, appended.size() - 30)),
               "bad.vtp: appended data ends before the array does");
 
     std::string bad_type = inline_vtp({}, false);

@@ -350,8 +350,12 @@ std::vector<double> array_values(const std::string& file, const ArrayRef& array,
     const std::string offset_text = array.tag.attribute("offset").value_or("");
     std::uint64_t offset = 0;
     const auto [end, ec] = std::from_chars(offset_text.data(), offset_text.data() + offset_text.size(), offset);
-    if (ec != std::errc() || end != offset_text.data() + offset_text.size() || offset > appended->data.size()) {
+    if (ec != std::errc() || end != offset_text.data() + offset_text.size()) {
         fail(file, "data array '" + name + "' has a bad offset " + excerpt(offset_text));
+    }
+    if (offset >= appended->data.size()) {
+        fail(file, "data array '" + name + "': offset " + std::to_string(offset) + " is past the end of the " +
+                       std::to_string(appended->data.size()) + " bytes of appended data");
     }
     const std::string_view from = appended->data.substr(static_cast<std::size_t>(offset));
     ByteSource source = appended->base64 ? ByteSource(file, Base64Reader(file, from)) : ByteSource(file, from);
