@@ -62,8 +62,9 @@ private:
     std::array<std::int64_t, 3> cell_of(const Vec3& p) const
     {
         const double size = tolerance_ > 0 ? tolerance_ : 1.0;
-        return {static_cast<std::int64_t>(std::floor(p.x() / size)), static_cast<std::int64_t>(std::floor(p.y() / size)),
-                static_cast<std::int64_t>(std::floor(p.z() / size))};
+        std::array<std::int64_t, 3> cell{};
+        for (int c = 0; c < 3; ++c) cell[c] = static_cast<std::int64_t>(std::clamp(std::floor(p[c] / size), -4e18, 4e18));
+        return cell;
     }
 
     static std::uint64_t key(const std::array<std::int64_t, 3>& c)

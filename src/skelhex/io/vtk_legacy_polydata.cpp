@@ -140,7 +140,7 @@ double big_endian_value(std::string_view bytes, const ValueType& type)
 std::vector<double> read_values(Cursor& in, bool binary, std::int64_t n, const ValueType& type, const std::string& what)
 {
     std::vector<double> values;
-    values.reserve(static_cast<std::size_t>(n));
+    values.reserve(static_cast<std::size_t>(std::min<std::int64_t>(n, 1 << 20)));
     if (binary) {
         in.skip_to_next_line();
         const std::string_view bytes = in.bytes(static_cast<std::uint64_t>(n) * type.size);

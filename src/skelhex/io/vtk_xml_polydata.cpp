@@ -589,6 +589,11 @@ VtkPolyData parse_vtk_xml_polydata(std::string_view data, const std::string& fil
     if (!seen_polydata) fail(file, "no <PolyData> element");
     if (piece) fail(file, "<Piece> is not closed");
     if (out.points.empty()) fail(file, "no points");
+    for (const auto& [name, array] : out.point_arrays) {
+        if (array.values.size() != out.points.size() * array.n_components) {
+            fail(file, "point array '" + name + "' does not cover the points of every piece");
+        }
+    }
     return out;
 }
 

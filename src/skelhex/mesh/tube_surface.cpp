@@ -131,7 +131,13 @@ Grid grid_around(const std::vector<Segment>& segments, double h, double margin)
     Grid grid;
     grid.h = h;
     grid.origin = lo - Vec3::Constant(margin);
-    for (int c = 0; c < 3; ++c) grid.n[c] = static_cast<std::int64_t>(std::ceil((hi[c] - lo[c] + 2 * margin) / h)) + 1;
+    std::array<double, 3> n{};
+    for (int c = 0; c < 3; ++c) n[c] = std::ceil((hi[c] - lo[c] + 2 * margin) / h) + 1;
+    if (!(n[0] * n[1] * n[2] <= 4e18)) {
+        throw InputError("the tube surface's grid would be too large: the skeleton spans " +
+                         std::to_string((hi - lo).maxCoeff()) + " with a grid spacing of " + std::to_string(h));
+    }
+    for (int c = 0; c < 3; ++c) grid.n[c] = static_cast<std::int64_t>(n[c]);
     return grid;
 }
 
@@ -143,7 +149,7 @@ std::int64_t band_points(const std::vector<Segment>& segments, double h, double 
         const Vec3 extent = (s.b - s.a).cwiseAbs() + Vec3::Constant(2 * reach);
         total += (extent.x() / h + 1) * (extent.y() / h + 1) * (extent.z() / h + 1);
     }
-    return total > 9e18 ? std::numeric_limits<std::int64_t>::max() : static_cast<std::int64_t>(total);
+    return !(total <= 9e18) ? std::numeric_limits<std::int64_t>::max() : static_cast<std::int64_t>(total);
 }
 
 std::unordered_map<std::int64_t, GridSample> sample_band(const std::vector<Segment>& segments, const Grid& grid, double band)
@@ -314,8 +320,9 @@ TriMesh tube_surface(const Skeleton& skeleton, const TubeSurfaceOptions& options
     const std::vector<Segment> segments = segments_of(s);
     const double r_min = *std::min_element(s.radii.begin(), s.radii.end());
     const double r_max = *std::max_element(s.radii.begin(), s.radii.end());
-    const double h = r_min / options.cells_per_radius;
+    const double h = options.grid_spacing > 0 ? options.grid_spacing : r_min / options.cells_per_radius;
     const double band = 2 * h + options.blend * r_max;
+    if (!(h > 0) || !std::isfinite(h)) throw InputError("the tube surface's grid spacing is not a positive number");
     const std::int64_t n_points = band_points(segments, h, band);
     if (n_points > options.max_grid_points) {
         throw InputError("the tube surface would need " + std::to_string(n_points) + " grid points (radii from " +
@@ -323,6 +330,7 @@ TriMesh tube_surface(const Skeleton& skeleton, const TubeSurfaceOptions& options
                          std::to_string(options.max_grid_points));
     }
     const Grid grid = grid_around(segments, h, band + 2 * h);
+
     const std::unordered_map<std::int64_t, GridSample> samples = sample_band(segments, grid, band);
 
     std::unordered_map<std::int64_t, double> values;

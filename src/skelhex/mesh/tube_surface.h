@@ -13,6 +13,9 @@ struct TubeSurfaceOptions {
     /// Grid cells across the smallest radius: triangle edges are at most about
     /// 1.7 * smallest radius / cells_per_radius long, so the thinnest branch keeps its shape.
     double cells_per_radius = 3;
+    /// Grid spacing; 0: the smallest radius / cells_per_radius. A generator of large trees may
+    /// set it to bound the triangle count.
+    double grid_spacing = 0;
     /// Width of the smooth union where branches meet, relative to the smaller radius there.
     double blend = 0.3;
     /// Most grid points the narrow band may hold; more is an InputError (radii too disparate
