@@ -154,3 +154,10 @@ foreach(entry ${tube_skeletons} ${tube_models})
             ${PROJECT_SOURCE_DIR}/../shared/data/${skeleton} ${genus})
   set_tests_properties(${test_name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "${labels}")
 endforeach()
+# The VMTK surface (open at its inlet and outlets: the repair closes them) with its centerlines.
+add_test(NAME vessels.vmtk_surface_with_centerlines
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_tube.py $<TARGET_FILE:skelhex_cli>
+          ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/tubes
+          ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71_centerlines.vtp 0
+          ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71.vtp)
+set_tests_properties(vessels.vmtk_surface_with_centerlines PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS vessels)
