@@ -107,6 +107,24 @@ TEST(TubeSurface, a_tree_is_one_sphere_whose_thin_branches_keep_their_radius)
     EXPECT_GT(n_branch, 50);
 }
 
+TEST(TubeSurface, a_ring_is_a_torus_and_a_coarser_grid_gives_fewer_triangles)
+{
+    Skeleton ring;
+    for (int i = 0; i < 12; ++i) {
+        const double a = 2 * std::numbers::pi * i / 12;
+        ring.points.emplace_back(5 * std::cos(a), 5 * std::sin(a), 0);
+        ring.radii.push_back(1);
+        ring.edges.push_back({i, (i + 1) % 12});
+    }
+    const TriMesh fine = tube_surface(ring);
+    ASSERT_TRUE(closed_and_oriented(fine));
+    EXPECT_EQ(euler_characteristic(fine), 0);  // genus 1
+    const TriMesh coarse = tube_surface(ring, {.grid_spacing = 0.5});
+    ASSERT_TRUE(closed_and_oriented(coarse));
+    EXPECT_EQ(euler_characteristic(coarse), 0);
+    EXPECT_LT(coarse.triangles.size(), fine.triangles.size() / 2);
+}
+
 TEST(TubeSurface, unknown_radii_are_taken_from_the_nearest_known_nodes)
 {
     Skeleton s = straight(10, 1, 6);
