@@ -96,7 +96,6 @@ std::pair<RepairedSurface, Skeleton> surface_from_skeleton(const MeshCommand& co
     log_info("tube surface of " + command.from_skeleton + ": " + std::to_string(surface.mesh.points.size()) +
              " points, " + std::to_string(surface.mesh.triangles.size()) + " triangles (" +
              fixed_text(timer.seconds(), 2) + " s)");
-    if (!command.surface_out.empty()) write_tri_mesh(command.surface_out, surface.mesh);
     return {std::move(surface), skeleton};
 }
 
@@ -145,6 +144,7 @@ int run_mesh(const MeshCommand& command)
     }();
     for (const auto& warning : result.prepared.warnings) log_warning("skeleton: " + warning);
     write_hex_mesh(command.output, result.mesh());
+    if (!command.surface_out.empty()) write_tri_mesh(command.surface_out, surface.mesh);
     if (!command.dump.empty()) write_pipeline_dump(command.dump, result);
     if (!command.stats.empty()) write_text_file(command.stats, pipeline_stats_json(result));
     const QualityGate gate{.min_sj = command.min_sj.value_or(0.0),

@@ -108,6 +108,8 @@ TEST(CliContract, every_path_ends_with_the_readmes_exit_code_and_a_one_line_mess
         {"mesh --from-skeleton " + skeleton + o + " --surface-out " + test::quoted(dir / "s.xyz"), 2,
          error + (dir / "s.xyz").string() + ": cannot write surface format '.xyz'", out},
         {"mesh --from-skeleton " + test::quoted(dir / "missing.swc") + o, 2, cannot_read(dir / "missing.swc"), out},
+        {"mesh --from-skeleton " + skeleton + o + " --surface-out " + test::quoted(dir / "tubes.obj") + " --max-hexes 10", 2,
+         error + example_skeleton.string() + ": the mesh would have ", (dir / "tubes.obj").string()},
         {"mesh " + surface + " " + skeleton + o + " --max-hexes 10", 2,
          error + example_surface.string() + ": the mesh would have ", out},
         // Success, and the gates that write the mesh but exit 4.
