@@ -107,6 +107,29 @@ TEST(TubeSurface, a_tree_is_one_sphere_whose_thin_branches_keep_their_radius)
     EXPECT_GT(n_branch, 50);
 }
 
+TEST(TubeSurface, coarsening_keeps_a_closed_outward_surface_with_edges_bounded_by_the_local_radius)
+{
+    Skeleton cone = straight(6, 1, 2);
+    cone.radii = {2, 0.5};
+    const TriMesh grid = tube_surface(cone);
+    const TriMesh coarse = tube_surface(cone, {.max_edge_ratio = 0.3});
+    ASSERT_TRUE(closed_and_oriented(coarse));
+    EXPECT_EQ(euler_characteristic(coarse), 2);
+    EXPECT_NEAR(volume(coarse), volume(grid), 0.03 * volume(grid));
+    EXPECT_LT(coarse.triangles.size(), grid.triangles.size() / 3);
+    // Edges are those of the grid (under 1.8 cells) or stay within about 0.3 local radii.
+    const double grid_edge = 1.8 * 0.5 / TubeSurfaceOptions{}.cells_per_radius;
+    for (const auto& t : coarse.triangles) {
+        for (int k = 0; k < 3; ++k) {
+            const Vec3& a = coarse.points[t[k]];
+            const Vec3& b = coarse.points[t[(k + 1) % 3]];
+            const double x = std::clamp(std::min(a.x(), b.x()), 0.0, 6.0);
+            const double local = 2 + (0.5 - 2) * x / 6;
+            EXPECT_LT((a - b).norm(), std::max(grid_edge, 0.3 * local * 1.6)) << a.transpose() << " " << b.transpose();
+        }
+    }
+}
+
 TEST(TubeSurface, a_ring_is_a_torus_and_a_coarser_grid_gives_fewer_triangles)
 {
     Skeleton ring;
@@ -116,10 +139,10 @@ TEST(TubeSurface, a_ring_is_a_torus_and_a_coarser_grid_gives_fewer_triangles)
         ring.radii.push_back(1);
         ring.edges.push_back({i, (i + 1) % 12});
     }
-    const TriMesh fine = tube_surface(ring);
+    const TriMesh fine = tube_surface(ring, {.max_edge_ratio = 0});
     ASSERT_TRUE(closed_and_oriented(fine));
     EXPECT_EQ(euler_characteristic(fine), 0);  // genus 1
-    const TriMesh coarse = tube_surface(ring, {.grid_spacing = 0.5});
+    const TriMesh coarse = tube_surface(ring, {.grid_spacing = 0.5, .max_edge_ratio = 0});
     ASSERT_TRUE(closed_and_oriented(coarse));
     EXPECT_EQ(euler_characteristic(coarse), 0);
     EXPECT_LT(coarse.triangles.size(), fine.triangles.size() / 2);

@@ -11,6 +11,13 @@
 #include <unordered_map>
 #include <vector>
 
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Surface_mesh_simplification/Edge_collapse_visitor_base.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Bounded_normal_change_placement.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Midpoint_placement.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
+
 #include "skelhex/core/error.h"
 #include "skelhex/mesh/skeleton_arcs.h"
 
@@ -90,6 +97,11 @@ struct GridSample {
         }
         const int worst = static_cast<int>(std::max_element(value.begin(), value.end()) - value.begin());
         if (d < value[worst]) value[worst] = static_cast<float>(d), radius[worst] = static_cast<float>(r), arc[worst] = a;
+    }
+
+    double nearest_radius() const
+    {
+        return radius[static_cast<int>(std::min_element(value.begin(), value.begin() + n) - value.begin())];
     }
 
     double combined(double blend) const
@@ -175,11 +187,17 @@ std::unordered_map<std::int64_t, GridSample> sample_band(const std::vector<Segme
     return samples;
 }
 
+/// The function at a grid point and the radius of the nearest tube there.
+struct GridValue {
+    double value = 0;
+    double radius = 0;
+};
+
 /// Marching tetrahedra over the six tetrahedra of each cube around the main diagonal (Kuhn's
 /// subdivision, the same in every cube, so that neighbours share their faces' triangulation).
 class TetrahedraMarcher {
 public:
-    TetrahedraMarcher(const Grid& grid, const std::unordered_map<std::int64_t, double>& values, double outside)
+    TetrahedraMarcher(const Grid& grid, const std::unordered_map<std::int64_t, GridValue>& values, double outside)
         : grid_(grid), values_(values), outside_(outside)
     {
     }
@@ -205,11 +223,24 @@ public:
 
     TriMesh take() { return std::move(mesh_); }
 
+    /// The radius of the nearest tube at every point of the mesh.
+    std::vector<double> take_radii() { return std::move(radii_); }
+
 private:
     double value_at(std::int64_t key) const
     {
         const auto it = values_.find(key);
-        return it == values_.end() ? outside_ : it->second;
+        return it == values_.end() ? outside_ : it->second.value;
+    }
+
+    double radius_at(std::int64_t ka, std::int64_t kb) const
+    {
+        double r = std::numeric_limits<double>::max();
+        for (const std::int64_t key : {ka, kb}) {
+            const auto it = values_.find(key);
+            if (it != values_.end()) r = std::min(r, it->second.radius);
+        }
+        return r;
     }
 
     int crossing(std::int64_t ka, double va, std::int64_t kb, double vb)
@@ -219,6 +250,7 @@ private:
         if (fresh) {
             const double t = std::clamp(va / (va - vb), 1e-3, 1 - 1e-3);
             mesh_.points.push_back(grid_.point(ka) + t * (grid_.point(kb) - grid_.point(ka)));
+            radii_.push_back(radius_at(ka, kb));
         }
         return it->second;
     }
@@ -263,11 +295,119 @@ private:
     };
 
     const Grid& grid_;
-    const std::unordered_map<std::int64_t, double>& values_;
+    const std::unordered_map<std::int64_t, GridValue>& values_;
     double outside_;
     TriMesh mesh_;
+    std::vector<double> radii_;
     std::unordered_map<std::pair<std::int64_t, std::int64_t>, int, PairHash> crossings_;
 };
+
+
+// ------------------------------------------------------------------------------------------
+// Coarsening where the tubes are thick
+
+namespace sms = CGAL::Surface_mesh_simplification;
+using Kernel = CGAL::Simple_cartesian<double>;
+using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using VertexIndex = CgalMesh::Vertex_index;
+using RadiusMap = CgalMesh::Property_map<VertexIndex, double>;
+
+/// Edges collapse shortest relative to the local radius first.
+struct RelativeLengthCost {
+    RadiusMap radius;
+
+    template <class Profile, class Placement>
+    boost::optional<typename Profile::FT> operator()(const Profile& profile, const Placement&) const
+    {
+        const double r = std::min(radius[profile.v0()], radius[profile.v1()]);
+        return CGAL::squared_distance(profile.p0(), profile.p1()) / (r * r);
+    }
+};
+
+struct RelativeLengthStop {
+    double max_ratio;
+
+    template <class FT, class Profile>
+    bool operator()(const FT& cost, const Profile&, std::size_t, std::size_t) const
+    {
+        return cost > max_ratio * max_ratio;
+    }
+};
+
+/// Lindstrom-Turk's placement, refused when it would fold a triangle over or make an edge
+/// longer than max_ratio local radii.
+struct BoundedPlacement {
+    RadiusMap radius;
+    double max_ratio;
+    sms::Bounded_normal_change_placement<sms::Midpoint_placement<CgalMesh>> inner;
+
+    template <class Profile>
+    boost::optional<typename Profile::Point> operator()(const Profile& profile) const
+    {
+        boost::optional<typename Profile::Point> placed = inner(profile);
+        if (!placed) return placed;
+        const double r = std::min(radius[profile.v0()], radius[profile.v1()]);
+        for (const VertexIndex v : profile.link()) {
+            const double bound = max_ratio * std::min(r, radius[v]);
+            if (CGAL::squared_distance(*placed, profile.surface_mesh().point(v)) > bound * bound) return boost::none;
+        }
+        return placed;
+    }
+};
+
+/// The merged vertex keeps the smaller radius of the two.
+struct KeepSmallerRadius : sms::Edge_collapse_visitor_base<CgalMesh> {
+    RadiusMap radius;
+    double pending = 0;
+
+    explicit KeepSmallerRadius(RadiusMap map) : radius(map) {}
+
+    template <class Profile, class Placement>
+    void OnCollapsing(const Profile& profile, const Placement&)
+    {
+        pending = std::min(radius[profile.v0()], radius[profile.v1()]);
+    }
+
+    template <class Profile>
+    void OnCollapsed(const Profile&, VertexIndex v)
+    {
+        radius[v] = pending;
+    }
+};
+
+/// The mesh with its edges collapsed until each is about max_ratio times the local radius:
+/// where the tubes are thicker than the thinnest, the grid's triangles are smaller than needed.
+TriMesh coarsened(const TriMesh& mesh, const std::vector<double>& radii, double max_ratio)
+{
+    CgalMesh cgal;
+    RadiusMap radius = cgal.add_property_map<VertexIndex, double>("v:radius", 0.0).first;
+    std::vector<VertexIndex> vertex;
+    for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+        const Vec3& p = mesh.points[v];
+        vertex.push_back(cgal.add_vertex(Kernel::Point_3(p.x(), p.y(), p.z())));
+        radius[vertex.back()] = radii[v];
+    }
+    for (const auto& t : mesh.triangles) {
+        if (cgal.add_face(vertex[t[0]], vertex[t[1]], vertex[t[2]]) == CgalMesh::null_face()) return mesh;
+    }
+    sms::edge_collapse(cgal, RelativeLengthStop{max_ratio},
+                       CGAL::parameters::get_cost(RelativeLengthCost{radius})
+                           .get_placement(BoundedPlacement{radius, max_ratio, {}})
+                           .visitor(KeepSmallerRadius(radius)));
+    cgal.collect_garbage();
+    TriMesh out;
+    for (const VertexIndex v : cgal.vertices()) {
+        const Kernel::Point_3& p = cgal.point(v);
+        out.points.emplace_back(p.x(), p.y(), p.z());
+    }
+    for (const CgalMesh::Face_index f : cgal.faces()) {
+        std::array<int, 3> t{};
+        int k = 0;
+        for (const VertexIndex v : cgal.vertices_around_face(cgal.halfedge(f))) t[k++] = static_cast<int>(v.idx());
+        out.triangles.push_back(t);
+    }
+    return out;
+}
 
 }  // namespace
 
@@ -333,12 +473,12 @@ TriMesh tube_surface(const Skeleton& skeleton, const TubeSurfaceOptions& options
 
     const std::unordered_map<std::int64_t, GridSample> samples = sample_band(segments, grid, band);
 
-    std::unordered_map<std::int64_t, double> values;
+    std::unordered_map<std::int64_t, GridValue> values;
     values.reserve(samples.size());
-    for (const auto& [key, sample] : samples) values.emplace(key, sample.combined(options.blend));
+    for (const auto& [key, sample] : samples) values.emplace(key, GridValue{sample.combined(options.blend), sample.nearest_radius()});
     std::vector<std::int64_t> near_surface;
     for (const auto& [key, value] : values) {
-        if (value < 0 && value > -3 * h) near_surface.push_back(key);
+        if (value.value < 0 && value.value > -3 * h) near_surface.push_back(key);
     }
     std::vector<std::int64_t> cubes;
     for (const std::int64_t key : near_surface) {
@@ -357,7 +497,8 @@ TriMesh tube_surface(const Skeleton& skeleton, const TubeSurfaceOptions& options
         const auto [i, j, k] = grid.index(key);
         marcher.cube(i, j, k);
     }
-    return marcher.take();
+    TriMesh mesh = marcher.take();
+    return options.max_edge_ratio > 0 ? coarsened(mesh, marcher.take_radii(), options.max_edge_ratio) : mesh;
 }
 
 }  // namespace skelhex

@@ -16,6 +16,12 @@ struct TubeSurfaceOptions {
     /// Grid spacing; 0: the smallest radius / cells_per_radius. A generator of large trees may
     /// set it to bound the triangle count.
     double grid_spacing = 0;
+    /// When positive, edges are then collapsed (to their midpoint, with no fold-over) while
+    /// every edge stays shorter than this many local radii, so that tubes thicker than the
+    /// thinnest get fewer triangles (0.3: about 21 edges around a section). It costs about
+    /// twice the time of the grid sampling: the internal-carotid tree (radii 0.54 to 2.09)
+    /// goes from 374 000 triangles to 60 000.
+    double max_edge_ratio = 0;
     /// Width of the smooth union where branches meet, relative to the smaller radius there.
     double blend = 0.3;
     /// Most grid points the narrow band may hold; more is an InputError (radii too disparate
