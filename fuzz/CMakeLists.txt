@@ -15,9 +15,14 @@ add_library(skelhex_fuzz_readers STATIC
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/medit_io.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/mesh_data.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/skeleton_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/swc_io.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/text_scanner.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/tri_mesh_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/vtk_centerlines.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/vtk_legacy_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/vtk_legacy_polydata.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/vtk_surface.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/vtk_xml_polydata.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/vtu_binary.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/vtu_io.cpp
 )
@@ -40,10 +45,10 @@ function(skelhex_add_fuzzer name source extension)
   add_dependencies(skelhex_fuzzers fuzz_${name})
 endfunction()
 
-foreach(format obj off ply stl)
+foreach(format obj off ply stl vtp vtk)
   skelhex_add_fuzzer(surface_${format} surface_fuzzer.cpp .${format})
 endforeach()
-foreach(format skel cg cgr obj)
+foreach(format skel cg cgr obj swc vtp)
   skelhex_add_fuzzer(skeleton_${format} skeleton_fuzzer.cpp .${format})
 endforeach()
 foreach(format mesh vtk vtu msh inp)

@@ -15,9 +15,14 @@ add_library(skelhex
   skelhex/io/mesh_data.cpp
   skelhex/io/report_io.cpp
   skelhex/io/skeleton_io.cpp
+  skelhex/io/swc_io.cpp
   skelhex/io/text_scanner.cpp
   skelhex/io/tri_mesh_io.cpp
+  skelhex/io/vtk_centerlines.cpp
   skelhex/io/vtk_legacy_io.cpp
+  skelhex/io/vtk_legacy_polydata.cpp
+  skelhex/io/vtk_surface.cpp
+  skelhex/io/vtk_xml_polydata.cpp
   skelhex/io/vtu_binary.cpp
   skelhex/io/vtu_io.cpp
   skelhex/mesh/hex_topology.cpp
@@ -30,6 +35,7 @@ add_library(skelhex
   skelhex/mesh/surface_index.cpp
   skelhex/mesh/surface_repair.cpp
   skelhex/mesh/triangle_bvh.cpp
+  skelhex/mesh/tube_surface.cpp
   skelhex/quality/describe_hex_mesh.cpp
   skelhex/quality/hex_quality.cpp
   skelhex/quality/quality_report.cpp
