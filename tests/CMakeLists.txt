@@ -35,6 +35,8 @@ add_executable(skelhex_tests
   surface_index_test.cpp
   threads_test.cpp
   untangle_test.cpp
+  vessel_tree.cpp
+  vessel_tree_test.cpp
 )
 target_link_libraries(skelhex_tests PRIVATE skelhex::skelhex GTest::gtest_main)
 target_compile_definitions(skelhex_tests PRIVATE
@@ -46,6 +48,20 @@ target_link_libraries(skelhex_tests PRIVATE nlohmann_json::nlohmann_json ZLIB::Z
 add_dependencies(skelhex_tests skelhex_cli)
 skelhex_set_warnings(skelhex_tests)
 gtest_discover_tests(skelhex_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(skelhex_make_vessel_tree make_vessel_tree.cpp vessel_tree.cpp)
+target_link_libraries(skelhex_make_vessel_tree PRIVATE skelhex::skelhex)
+skelhex_set_warnings(skelhex_make_vessel_tree)
+
+# Dense vessel trees (100 to 140 leaves, branch points closer than their radii, trifurcations,
+# radii that disagree with the surface): generated, meshed and checked, one test a seed.
+foreach(seed RANGE 1 20)
+  add_test(NAME models.vessel_tree_${seed}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vessel_tree.py
+            $<TARGET_FILE:skelhex_make_vessel_tree> $<TARGET_FILE:skelhex_cli>
+            ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/vessel_trees ${seed})
+  set_tests_properties(models.vessel_tree_${seed} PROPERTIES LABELS models TIMEOUT 900 SKIP_RETURN_CODE 77)
+endforeach()
 
 add_test(NAME cli.quality_threads_agree
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/quality_threads.sh $<TARGET_FILE:skelhex_cli>

@@ -305,6 +305,14 @@ private:
             double w0 = 1, w1 = 1;
             if (start_quad && m > 1) w0 = std::min(1.0, (length[k] - length[1]) / blend_length);
             if (end_quad && m > 1) w1 = std::min(1.0, (length[m - 1] - length[k]) / blend_length);
+            // On an arc shorter than two blends a section takes both ends' shapes: as a convex
+            // mix, or the radial factors of two skewed end quads could add up to a section
+            // turned inside out.
+            if ((1 - w0) + (1 - w1) > 1) {
+                const double sum = (1 - w0) + (1 - w1);
+                w0 = 1 - (1 - w0) / sum;
+                w1 = 1 - (1 - w1) / sum;
+            }
             std::array<double, 4> angle, rho;
             double shrink = 1;  // the same for all corners, to keep the shape
             for (int j = 0; j < 4; ++j) {
