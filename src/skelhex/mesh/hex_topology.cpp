@@ -49,19 +49,38 @@ HexTopology build_topology(const HexMesh& mesh)
         std::array<int, 4> key;
         int slot;  // 6 * hex + local face
     };
-    std::vector<Face> faces;
-    faces.reserve(6 * mesh.hexes.size());
+    auto face_key = [&](int h, int lf) {
+        std::array<int, 4> key;
+        for (int i = 0; i < 4; ++i) key[i] = mesh.hexes[h][hex_faces[lf][i]];
+        std::sort(key.begin(), key.end());
+        return key;
+    };
+    // Sorted by key, then slot: bucketed by the smallest corner (a counting sort, linear in the
+    // size, the slots in order within a bucket), then each small bucket sorted.
+    int n_points = 0;
+    for (const auto& hex : mesh.hexes)
+        n_points = std::max(n_points, *std::max_element(hex.begin(), hex.end()) + 1);
+    std::vector<int> first(static_cast<size_t>(n_points) + 1, 0);
     for (int h = 0; h < n_hexes; ++h) {
-        for (int lf = 0; lf < 6; ++lf) {
-            std::array<int, 4> key;
-            for (int i = 0; i < 4; ++i) key[i] = mesh.hexes[h][hex_faces[lf][i]];
-            std::sort(key.begin(), key.end());
-            faces.push_back({key, 6 * h + lf});
+        for (int lf = 0; lf < 6; ++lf) ++first[face_key(h, lf)[0] + 1];
+    }
+    for (int v = 0; v < n_points; ++v) first[v + 1] += first[v];
+    std::vector<Face> faces(6 * mesh.hexes.size());
+    {
+        std::vector<int> fill(first.begin(), first.end() - 1);
+        for (int h = 0; h < n_hexes; ++h) {
+            for (int lf = 0; lf < 6; ++lf) {
+                const std::array<int, 4> key = face_key(h, lf);
+                faces[fill[key[0]]++] = {key, 6 * h + lf};
+            }
         }
     }
-    std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) {
-        return a.key != b.key ? a.key < b.key : a.slot < b.slot;
-    });
+    for (int v = 0; v < n_points; ++v) {
+        std::sort(faces.begin() + first[v], faces.begin() + first[v + 1],
+                  [](const Face& a, const Face& b) {
+                      return a.key != b.key ? a.key < b.key : a.slot < b.slot;
+                  });
+    }
 
     auto corners = [&](int slot) {
         std::array<int, 4> q;
