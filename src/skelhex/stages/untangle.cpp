@@ -237,31 +237,58 @@ private:
         return energy;
     }
 
+public:
+    /// The points whose gradient evaluate() adds to: the corners of the hexes and the surface
+    /// points, once each, in increasing order.
+    const std::vector<int>& points() const
+    {
+        index_points();
+        return points_;
+    }
+
+private:
+    /// The corners of every point of points_, in hex order (CSR over the position in points_):
+    /// a problem restricted to a few hexes of a large mesh costs what its hexes cost.
+    void index_points() const
+    {
+        if (!first_.empty()) return;
+        for (const auto& hex : hexes) points_.insert(points_.end(), hex.begin(), hex.end());
+        points_.insert(points_.end(), surface_points.begin(), surface_points.end());
+        std::sort(points_.begin(), points_.end());
+        points_.erase(std::unique(points_.begin(), points_.end()), points_.end());
+        first_.assign(points_.size() + 1, 0);
+        auto position = [&](int v) {
+            return std::lower_bound(points_.begin(), points_.end(), v) - points_.begin();
+        };
+        std::vector<int> slot(8 * hexes.size());
+        for (size_t c = 0; c < slot.size(); ++c) {
+            slot[c] = static_cast<int>(position(hexes[c / 8][c % 8]));
+            ++first_[slot[c] + 1];
+        }
+        for (size_t k = 0; k < points_.size(); ++k) first_[k + 1] += first_[k];
+        corner_.resize(slot.size());
+        std::vector<int> fill(first_.begin(), first_.end() - 1);
+        for (size_t c = 0; c < slot.size(); ++c) corner_[fill[slot[c]]++] = static_cast<int>(c);
+    }
+
     /// grad[v] += the per-hex gradients of the corners at point v, in hex order.
     void gather_gradient(double* grad) const
     {
-        if (corners_.first.empty()) {
-            int n_points = 0;
-            for (const auto& hex : hexes) {
-                for (int v : hex) n_points = std::max(n_points, v + 1);
-            }
-            corners_ = point_corners(hexes, static_cast<size_t>(n_points));
-        }
-        const size_t n_points = corners_.first.size() - 1;
-        parallel_for(n_points, [&](size_t begin, size_t end) {
-            for (size_t v = begin; v < end; ++v) {
+        index_points();
+        parallel_for(points_.size(), [&](size_t begin, size_t end) {
+            for (size_t k = begin; k < end; ++k) {
                 Vec3 sum = Vec3::Zero();
-                for (int k = corners_.first[v]; k < corners_.first[v + 1]; ++k) {
-                    sum += Eigen::Map<const Vec3>(&hex_gradient_[3 * corners_.corner[k]]);
+                for (int c = first_[k]; c < first_[k + 1]; ++c) {
+                    sum += Eigen::Map<const Vec3>(&hex_gradient_[3 * corner_[c]]);
                 }
-                Eigen::Map<Vec3>(grad + 3 * v) += sum;
+                Eigen::Map<Vec3>(grad + 3 * points_[k]) += sum;
             }
         });
     }
 
     // Work buffers of evaluate(), kept between calls.
     mutable std::vector<double> hex_energy_, hex_min_det_, hex_gradient_;
-    mutable PointCorners corners_;
+    mutable std::vector<int> points_, first_, corner_;
 };
 
 /// Fills the per-hex inverse sizes of a problem.
@@ -419,7 +446,9 @@ public:
     double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& gradient)
     {
         scatter(x);
-        std::fill(grad_.begin(), grad_.end(), 0.0);
+        for (int v : problem_.points()) {
+            for (int j = 0; j < 3; ++j) grad_[3 * v + j] = 0;
+        }
         double min_det;
         const double energy = problem_.evaluate<true>(pos_.data(), eps, grad_.data(), min_det);
         for (size_t k = 0; k < free_points_.size(); ++k) {
