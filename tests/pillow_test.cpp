@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "fixtures.h"
+#include "skelhex/core/error.h"
 #include "skelhex/mesh/hex_topology.h"
 #include "skelhex/quality/quality_report.h"
 #include "skelhex/stages/smooth_interior.h"
@@ -71,6 +74,33 @@ TEST(SmoothInterior, restores_a_grid_from_jittered_interior_points)
     const HexMesh smoothed = smooth_interior(start, is_fixed);
     for (size_t v = 0; v < grid.points.size(); ++v)
         EXPECT_LT((smoothed.points[v] - grid.points[v]).norm(), 1e-9);
+}
+
+TEST(SmoothInterior, iterative_solve_agrees_with_the_factorisation)
+{
+    const HexMesh grid = test::hex_grid(12, 10, 9);
+    HexMesh start = test::jittered(grid, 0.3, 7);
+    std::vector<bool> is_fixed(grid.points.size(), false);
+    for (const BoundaryQuad& quad : build_topology(grid).boundary) {
+        for (int v : quad.corners) is_fixed[v] = true;
+    }
+    const HexMesh direct = smooth_interior(start, is_fixed);
+    const HexMesh iterative = smooth_interior(start, is_fixed, {.max_direct_unknowns = 0});
+    double largest = 0, moved = 0;
+    for (size_t v = 0; v < grid.points.size(); ++v) {
+        largest = std::max(largest, (direct.points[v] - iterative.points[v]).norm());
+        moved = std::max(moved, (direct.points[v] - start.points[v]).norm());
+    }
+    EXPECT_GT(moved, 0.05);
+    EXPECT_LT(largest, 1e-6);
+}
+
+TEST(SmoothInterior, iterative_solve_refuses_a_group_without_a_fixed_point)
+{
+    const HexMesh grid = test::hex_grid(3, 3, 3);
+    const std::vector<bool> nothing_fixed(grid.points.size(), false);
+    EXPECT_THROW(smooth_interior(grid, nothing_fixed, {.max_direct_unknowns = 0}), SolverError);
+    EXPECT_THROW(smooth_interior(grid, nothing_fixed), SolverError);
 }
 
 }  // namespace

@@ -8,9 +8,22 @@
 
 namespace skelhex {
 
+struct SmoothInteriorOptions {
+    /// Up to this many free points the system is factorised (sparse Cholesky), which is exact
+    /// and fastest while small; above it, where the factor's fill would grow faster than the
+    /// mesh, it is solved by conjugate gradients preconditioned by an incomplete Cholesky
+    /// factor, started from the current positions.
+    int max_direct_unknowns = 50000;
+    double tolerance = 1e-9;   ///< iterative solve: residual relative to the right-hand side
+    int max_iterations = 1000;  ///< iterative solve: iterations per coordinate
+};
+
 /// Interior smoothing, paper Sec. 6: the positions of the free points minimise
-/// sum over hex edges (i, j) of |v_i - v_j|^2 with the fixed points held in place, solved
-/// exactly from the normal equations (a sparse Laplacian system, Cholesky).
-HexMesh smooth_interior(const HexMesh& mesh, const std::vector<bool>& is_fixed);
+/// sum over hex edges (i, j) of |v_i - v_j|^2 with the fixed points held in place, from the
+/// normal equations (a sparse Laplacian system).
+/// Throws SolverError when a group of free points touches no fixed point.
+HexMesh smooth_interior(const HexMesh& mesh,
+                        const std::vector<bool>& is_fixed,
+                        const SmoothInteriorOptions& options = {});
 
 }  // namespace skelhex
