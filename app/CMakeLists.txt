@@ -1,4 +1,4 @@
-add_executable(skelhex_cli main.cpp cli_options.cpp commands.cpp log.cpp quality_gate.cpp)
+add_executable(skelhex_cli main.cpp cli_options.cpp commands.cpp log.cpp progress_line.cpp quality_gate.cpp)
 set_target_properties(skelhex_cli PROPERTIES OUTPUT_NAME skelhex RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(skelhex_cli PRIVATE skelhex::skelhex CLI11::CLI11)
 target_compile_definitions(skelhex_cli PRIVATE SKELHEX_VERSION="${PROJECT_VERSION}")

@@ -2,7 +2,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "commands.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <iomanip>
 #include <iostream>
 #include <optional>
@@ -10,6 +14,7 @@
 #include <string>
 
 #include "log.h"
+#include "progress_line.h"
 #include "quality_gate.h"
 #include "skelhex/core/error.h"
 #include "skelhex/core/parallel.h"
@@ -44,6 +49,18 @@ auto about_file(const std::string& path, F&& f)
         if (what.rfind(path, 0) == 0) throw;
         throw InputError(path + ": " + what);
     }
+}
+
+/// The progress of the long stages, on stderr when it is a terminal and not with -q.
+ProgressLine terminal_progress_line()
+{
+    const Timer clock;
+    return ProgressLine({.enabled = verbosity() != Verbosity::quiet && isatty(STDERR_FILENO) != 0},
+                        [clock] { return clock.seconds(); },
+                        [](const std::string& text) {
+                            std::fputs(text.c_str(), stderr);
+                            std::fflush(stderr);
+                        });
 }
 
 RepairedSurface load_surface(const std::string& path)
@@ -85,22 +102,33 @@ int run_mesh(const MeshCommand& command)
     options.skeleton.recompute_radii = command.recompute_radii;
     options.report_distance.n_samples = command.n_samples;
     options.max_hexes = command.max_hexes;
+    ProgressLine progress = terminal_progress_line();
     // Errors of the pipeline are the skeleton's when one is given, else the surface's.
     const std::string& blamed = skeleton ? command.skeleton : command.surface;
     const PipelineResult result = [&] {
         try {
             return about_file(blamed, [&] {
-                return run_pipeline(surface.mesh, skeleton, options, [](const StageReport& stage) {
-                    log_info(stage.name + ": " + stage.summary + " (" +
-                             fixed_text(stage.seconds, 2) + " s, " +
-                             fixed_text(stage.peak_rss_mb, 0) + " MB)");
-                });
+                return run_pipeline(
+                    surface.mesh, skeleton, options,
+                    [&](const StageReport& stage) {
+                        progress.stage_done();
+                        log_info(stage.name + ": " + stage.summary + " (" +
+                                 fixed_text(stage.seconds, 2) + " s, " +
+                                 fixed_text(stage.peak_rss_mb, 0) + " MB)");
+                    },
+                    [&](const std::string& stage, std::int64_t done, std::int64_t total) {
+                        progress.update(stage, done, total);
+                    });
             });
         } catch (const TooManyHexes& e) {
+            progress.stage_done();
             throw InputError(command.surface + ": the mesh would have " +
                              std::to_string(e.n_hexes) + " hexes after gridding (level " +
                              std::to_string(e.level) + "), more than --max-hexes " +
                              std::to_string(e.limit) + ": lower --level or raise --max-hexes");
+        } catch (...) {
+            progress.stage_done();
+            throw;
         }
     }();
     for (const auto& warning : result.prepared.warnings) log_warning("skeleton: " + warning);

@@ -18,6 +18,8 @@ void emit(const char* prefix, const std::string& line)
 
 void set_verbosity(Verbosity verbosity) { current = verbosity; }
 
+Verbosity verbosity() { return current; }
+
 void log_info(const std::string& line)
 {
     if (current != Verbosity::quiet) emit("", line);

@@ -10,6 +10,7 @@ namespace skelhex::cli {
 enum class Verbosity { quiet, normal, verbose };
 
 void set_verbosity(Verbosity verbosity);
+Verbosity verbosity();
 
 void log_info(const std::string& line);     ///< progress and summaries (not with -q)
 void log_detail(const std::string& line);   ///< only with -v

@@ -25,6 +25,8 @@ add_executable(skelhex_tests
   refine_fitted_test.cpp
   resolution_scaling_test.cpp
   prepare_skeleton_test.cpp
+  progress_line_test.cpp
+  ${PROJECT_SOURCE_DIR}/app/progress_line.cpp
   surface_repair_test.cpp
   tri_mesh_io_test.cpp
   triangle_bvh_test.cpp
@@ -34,6 +36,7 @@ add_executable(skelhex_tests
   untangle_test.cpp
 )
 target_link_libraries(skelhex_tests PRIVATE skelhex::skelhex GTest::gtest_main)
+target_include_directories(skelhex_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_compile_definitions(skelhex_tests PRIVATE
   SKELHEX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SKELHEX_HEXCHECK="${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck"

@@ -21,9 +21,20 @@ namespace {
 
 class StageClock {
 public:
-    StageClock(PipelineResult& result, const std::function<void(const StageReport&)>& on_stage)
-        : result_(result), on_stage_(on_stage)
+    StageClock(PipelineResult& result,
+               const std::function<void(const StageReport&)>& on_stage,
+               const StageProgress& on_progress)
+        : result_(result), on_stage_(on_stage), on_progress_(on_progress)
     {}
+
+    /// What a stage tells of its progress, passed on under its name.
+    Progress progress(const std::string& stage) const
+    {
+        if (!on_progress_) return {};
+        return [this, stage](std::int64_t done, std::int64_t total) {
+            on_progress_(stage, done, total);
+        };
+    }
 
     void done(const std::string& name, const std::string& summary)
     {
@@ -37,12 +48,18 @@ public:
 private:
     PipelineResult& result_;
     const std::function<void(const StageReport&)>& on_stage_;
+    const StageProgress& on_progress_;
     Timer timer_;
 };
 
 void report(StageClock* clock, const std::string& name, const std::string& summary)
 {
     if (clock) clock->done(name, summary);
+}
+
+Progress progress_of(const StageClock* clock, const std::string& stage)
+{
+    return clock ? clock->progress(stage) : Progress();
 }
 
 template <class... T>
@@ -76,16 +93,19 @@ void untangle_and_optimise(const HexMesh& start,
     for (const auto& t : surface.triangles)
         attraction.coverage_samples.push_back(
             (surface.points[t[0]] + surface.points[t[1]] + surface.points[t[2]]) / 3);
+    UntangleOptions untangling = options.untangle;
+    untangling.progress = progress_of(clock, "untangling");
     r.untangled =
-        untangle(start, untangle_locked, mean_edge_lengths(start), attraction, options.untangle);
+        untangle(start, untangle_locked, mean_edge_lengths(start), attraction, untangling);
     const UntangleStats& us = r.untangled.stats;
     report(clock, "untangling",
            cat(us.n_inverted_before, " -> ", us.n_inverted_after, " inverted, min SJ ",
                us.min_sj_after, ", ", us.n_released_points, " surface points released (up to ",
                us.max_surface_distance_rel, " h off)"));
 
-    r.optimized =
-        raise_worst(r.untangled.mesh, optimise_locked, attraction, options.raise_worst);
+    RaiseWorstOptions optimisation = options.raise_worst;
+    optimisation.progress = progress_of(clock, "optimisation");
+    r.optimized = raise_worst(r.untangled.mesh, optimise_locked, attraction, optimisation);
     const RaiseWorstStats& rs = r.optimized.stats;
     report(
         clock, "optimisation",
@@ -268,10 +288,11 @@ TooManyHexes::TooManyHexes(std::int64_t n_hexes_, std::int64_t limit_, int level
 PipelineResult run_pipeline(const TriMesh& surface,
                             const std::optional<Skeleton>& skeleton,
                             const PipelineOptions& options,
-                            const std::function<void(const StageReport&)>& on_stage)
+                            const std::function<void(const StageReport&)>& on_stage,
+                            const StageProgress& on_progress)
 {
     PipelineResult r;
-    StageClock clock(r, on_stage);
+    StageClock clock(r, on_stage, on_progress);
     const SurfaceIndex index(surface);
     clock.done("surface index", cat(surface.triangles.size(), " triangles"));
 
@@ -298,7 +319,8 @@ PipelineResult run_pipeline(const TriMesh& surface,
     if (r.skeleton_was_extracted)
         retry_with_smoothed_paths(surface, index, fitting, cleaned, r, clock);
     if (options.level > fitting.level) {
-        r.refined = refine_fitted(r.optimized.mesh, index, options.level - fitting.level);
+        r.refined = refine_fitted(r.optimized.mesh, index, options.level - fitting.level,
+                                  {.progress = clock.progress("refinement")});
         const RefinedMesh::Stats& fs = r.refined.stats;
         clock.done("refinement",
                    cat(fs.n_levels, " levels: ", r.refined.mesh.hexes.size(), " hexes, ",

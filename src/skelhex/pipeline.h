@@ -110,13 +110,20 @@ struct PipelineResult {
     const HexMesh& mesh() const { return optimized.mesh; }
 };
 
+/// Told, during a long stage, the name of the stage that runs and how far it has come (Progress).
+using StageProgress =
+    std::function<void(const std::string& stage, std::int64_t done, std::int64_t total)>;
+
 /// Runs the whole method on a repaired (closed, manifold, outward) surface and, when given, a
 /// checked skeleton; without a skeleton one is extracted. Throws InputError for a skeleton of
 /// another scale (check_scale) and TooManyHexes (max_hexes). `on_stage` is called after every
-/// stage (progress). The only code that knows the order of the stages.
+/// stage (progress), `on_progress` within the long ones (the untangling, the optimisation and
+/// the refinement) of the mesh kept; neither changes the result. The only code that knows the
+/// order of the stages.
 PipelineResult run_pipeline(const TriMesh& surface,
                             const std::optional<Skeleton>& skeleton,
                             const PipelineOptions& options = {},
-                            const std::function<void(const StageReport&)>& on_stage = {});
+                            const std::function<void(const StageReport&)>& on_stage = {},
+                            const StageProgress& on_progress = {});
 
 }  // namespace skelhex

@@ -108,8 +108,11 @@ public:
         return points_;
     }
 
+    std::int64_t* counter = nullptr;  ///< evaluations so far, told to options.progress
+
     double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad)
     {
+        if (counter) report_progress(options_.progress, ++*counter);
         place(x);
         const size_t n = hexes_.size();
         value_.resize(9 * n);
@@ -381,6 +384,7 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
         static_cast<size_t>(std::ceil(options.fraction * static_cast<double>(n_hexes))), 1,
         n_hexes);
 
+    std::int64_t n_evaluations = 0;
     for (int round = 0; round < options.rounds; ++round) {
         std::vector<int> worst(n_hexes);
         std::iota(worst.begin(), worst.end(), 0);
@@ -424,6 +428,7 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
         const double old_min = minimum(old_sj);
 
         Energy energy(result.mesh, movers, touched, edge_floor, options);
+        energy.counter = &n_evaluations;
         Eigen::VectorXd x = Eigen::VectorXd::Zero(energy.n_variables());
         LBFGSpp::LBFGSParam<double> param;
         param.m = 7;

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "skelhex/core/progress.h"
 #include "skelhex/mesh/hex_mesh.h"
 #include "skelhex/stages/untangle.h"
 
@@ -27,6 +28,7 @@ struct RaiseWorstOptions {
     double surface_anchor = 0.03;  ///< weight of the squared distance a surface point moves in a
                                    ///< round, in units of its mean edge length: the fit to the
                                    ///< surface is not traded for scaled Jacobian (0: no such term)
+    Progress progress = {};  ///< told the energy evaluations so far, of an unknown total
 };
 
 struct RaiseWorstStats {

@@ -72,6 +72,8 @@ RefinedMesh refine_fitted(const HexMesh& mesh,
             stopped_short[n_old + i] = true;
         }
         ++result.stats.n_levels;
+        report_progress(options.progress, static_cast<std::int64_t>(result.mesh.hexes.size()),
+                        static_cast<std::int64_t>(mesh.hexes.size()) << (3 * levels));
     }
     const std::vector<double> sj = scaled_jacobians(result.mesh);
     result.stats.n_inverted =

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "skelhex/core/progress.h"
 #include "skelhex/mesh/hex_mesh.h"
 
 namespace skelhex {
@@ -22,6 +23,7 @@ struct RefineFittedOptions {
     /// hexes under the point.
     double max_move = 0.5;
     int free_rings = 3;  ///< rings of hexes around the damaged ones whose points are free
+    Progress progress = {};   ///< told the hexes made so far, of the final count
 };
 
 struct RefinedMesh {

@@ -443,8 +443,12 @@ public:
     int n_sj_checks = 0;
     Eigen::VectorXd valid_x;
 
+    const Progress* progress = nullptr;  ///< told the evaluations counted in `counter`
+    std::int64_t* counter = nullptr;
+
     double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& gradient)
     {
+        if (progress && counter) report_progress(*progress, ++*counter);
         scatter(x);
         for (int v : problem_.points()) {
             for (int j = 0; j < 3; ++j) grad_[3 * v + j] = 0;
@@ -1058,6 +1062,9 @@ UntangleResult Untangler::run()
         std::find(is_sliding_.begin(), is_sliding_.end(), true) != is_sliding_.end();
     if ((!free_points_.empty() || has_sliding) && !problem_.hexes.empty()) {
         Objective objective(problem_, pos_, free_points_);
+        std::int64_t n_evaluations = 0;
+        objective.progress = &options_.progress;
+        objective.counter = &n_evaluations;
         Eigen::VectorXd x;
         objective.gather(x);
         double min_det;
@@ -1087,6 +1094,8 @@ UntangleResult Untangler::run()
             }
             const Problem& problem = part ? part->problem : problem_;
             Objective part_objective(problem, pos_, part ? part->free_points : free_points_);
+            part_objective.progress = &options_.progress;
+            part_objective.counter = &n_evaluations;
             Objective& active = part ? part_objective : objective;
             Eigen::VectorXd part_x;
             Eigen::VectorXd& y = part ? part_x : x;
@@ -1269,8 +1278,13 @@ UntangleResult untangle(const HexMesh& mesh,
             locked[v] = locked[v] || held[v] || !moves;
             sliding[v] = sliding[v] && moves;
         }
-        UntangleResult r =
-            Untangler(start, locked, target_size, &surface, sliding, run_options).run();
+        UntangleOptions counted = run_options;
+        if (options.progress) {
+            counted.progress = [&, base = work.n_evaluations](std::int64_t done, std::int64_t) {
+                options.progress(base + done, 0);
+            };
+        }
+        UntangleResult r = Untangler(start, locked, target_size, &surface, sliding, counted).run();
         add_work(work, r.stats);
         for (size_t v = 0; v < n_points; ++v) {
             r.stats.n_released_points += surface.on_surface[v] && !is_locked[v] && !held[v];

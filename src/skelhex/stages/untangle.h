@@ -5,6 +5,7 @@
 #include <functional>
 #include <vector>
 
+#include "skelhex/core/progress.h"
 #include "skelhex/core/types.h"
 #include "skelhex/mesh/hex_mesh.h"
 
@@ -82,6 +83,7 @@ struct UntangleOptions {
     bool final_projection = true;  ///< surface mode, when the releases fail and every on-surface
                                    ///< point was freed: snap them onto S and re-run with them held
                                    ///< (kept unless it leaves more hexes inverted)
+    Progress progress = {};  ///< told the energy evaluations so far, of an unknown total
 };
 
 /// What untangle() did. A hex is inverted when its scaled Jacobian is <= 0.
