@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -27,6 +28,7 @@
 #include "skelhex/stages/build_tubular_structure.h"
 #include "skelhex/stages/project_to_surface.h"
 #include "skelhex/stages/refine_structure.h"
+#include "skelhex/stages/smooth_interior.h"
 #include "skelhex/stages/untangle.h"
 
 namespace {
@@ -237,6 +239,23 @@ void BM_ProjectionCactus(benchmark::State& state, int n_threads)
 }
 BENCHMARK_CAPTURE(BM_ProjectionCactus, 1_thread, 1)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 BENCHMARK_CAPTURE(BM_ProjectionCactus, 2_threads, 2)->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
+
+// Interior smoothing of a grid of range(0)^3 hexes, its interior jittered, boundary fixed:
+// range(1) 1 factorises the Laplacian (sparse Cholesky), 0 solves it by conjugate gradients.
+void BM_SmoothInterior(benchmark::State& state)
+{
+    const int n = static_cast<int>(state.range(0));
+    const HexMesh mesh = interior_jittered_grid(n, 0.4, 9);
+    const std::vector<bool> fixed = boundary_points(mesh);
+    SmoothInteriorOptions options;
+    options.max_direct_unknowns = state.range(1) ? std::numeric_limits<int>::max() : 0;
+    for (auto _ : state) benchmark::DoNotOptimize(smooth_interior(mesh, fixed, options));
+    state.SetComplexityN(static_cast<benchmark::IterationCount>(mesh.hexes.size()));
+    state.counters["hexes"] = static_cast<double>(mesh.hexes.size());
+}
+BENCHMARK(BM_SmoothInterior)
+    ->ArgsProduct({{16, 32, 48, 64}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->UseRealTime();
 
 // A grid of range(0)^3 hexes, its interior jittered by 0.4 edge (some hexes inverted), boundary locked.
 void BM_Untangle(benchmark::State& state)

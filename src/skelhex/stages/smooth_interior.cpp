@@ -107,7 +107,7 @@ HexMesh smooth_interior(const HexMesh& mesh,
             if (unknown[v] != no_index) start.row(unknown[v]) = mesh.points[v].transpose();
         }
         Eigen::ConjugateGradient<Laplacian, Eigen::Lower | Eigen::Upper,
-                                 Eigen::IncompleteCholesky<double>>
+                                 Eigen::DiagonalPreconditioner<double>>
             solver;
         solver.setTolerance(options.tolerance);
         solver.setMaxIterations(options.max_iterations);

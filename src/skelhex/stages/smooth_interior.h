@@ -9,13 +9,13 @@
 namespace skelhex {
 
 struct SmoothInteriorOptions {
-    /// Up to this many free points the system is factorised (sparse Cholesky), which is exact
-    /// and fastest while small; above it, where the factor's fill would grow faster than the
-    /// mesh, it is solved by conjugate gradients preconditioned by an incomplete Cholesky
-    /// factor, started from the current positions.
-    int max_direct_unknowns = 50000;
-    double tolerance = 1e-9;   ///< iterative solve: residual relative to the right-hand side
-    int max_iterations = 1000;  ///< iterative solve: iterations per coordinate
+    /// Up to this many free points the system is factorised (sparse Cholesky), exactly; above
+    /// it, where the factor's fill grows much faster than the mesh (a 32^3 grid took 6 s of CPU,
+    /// a 48^3 one 108 s), it is solved by conjugate gradients with a diagonal preconditioner,
+    /// started from the current positions (the 48^3 grid: 0.5 s).
+    int max_direct_unknowns = 16000;
+    double tolerance = 1e-9;    ///< iterative solve: residual relative to the right-hand side
+    int max_iterations = 2000;  ///< iterative solve: at most this many iterations
 };
 
 /// Interior smoothing, paper Sec. 6: the positions of the free points minimise
