@@ -169,8 +169,9 @@ add_test(NAME readme.library_example_compiles
 add_test(NAME python.gallery
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_gallery.py $<TARGET_FILE:skelhex_cli>)
 set_tests_properties(python.gallery PROPERTIES LABELS python TIMEOUT 300 SKIP_RETURN_CODE 77)
-# From a centerline alone: the tubes of every skeleton of ../shared/data/vessels (label vessels,
-# seconds each) and of the synthetic shapes (label models), meshed by the CLI with
+
+# From a centerline alone: the tubes of every skeleton of ../shared/data/vessels (labels models
+# and vessels) and of the synthetic shapes (label models), meshed by the CLI with
 # --from-skeleton and checked by hexcheck against the tube surface (tests/check_tube.py).
 set(tube_skeletons
   "vessels/example_centerline_ICA.swc 0" "vessels/straight_tube.swc 0" "vessels/simple.swc 0"
@@ -185,7 +186,7 @@ foreach(entry ${tube_skeletons} ${tube_models})
   get_filename_component(name ${skeleton} NAME_WE)
   if(skeleton MATCHES "^vessels/")
     set(test_name vessels.from_skeleton_${name})
-    set(labels vessels)
+    set(labels models vessels)
   else()
     set(test_name models.from_skeleton_${name})
     set(labels models)
@@ -202,4 +203,4 @@ add_test(NAME vessels.vmtk_surface_with_centerlines
           ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/tubes
           ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71_centerlines.vtp 0
           ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71.vtp)
-set_tests_properties(vessels.vmtk_surface_with_centerlines PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS vessels)
+set_tests_properties(vessels.vmtk_surface_with_centerlines PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "models;vessels")
