@@ -61,6 +61,40 @@ TEST(RefineFitted, splits_every_hex_and_keeps_a_boundary_already_on_the_surface)
               static_cast<long>(n_boundary));
 }
 
+TEST(RefineFitted, any_integer_factor_splits_every_hex_conformingly)
+{
+    const HexMesh grid = test::hex_grid(2, 3, 2);
+    const TriMesh box = boundary_triangles(grid, build_topology(grid).boundary);
+    const SurfaceIndex index(box);
+    for (const std::vector<int>& factors : {std::vector<int>{3}, std::vector<int>{5}, std::vector<int>{2, 3}}) {
+        int factor = 1;
+        for (int f : factors) factor *= f;
+        SCOPED_TRACE(factor);
+        const RefinedMesh refined = refine_fitted(grid, index, factors);
+        EXPECT_EQ(refined.stats.factor, factor);
+        EXPECT_EQ(refined.mesh.hexes.size(), static_cast<size_t>(factor * factor * factor) * grid.hexes.size());
+        // The points of a (2f x 3f x 2f) grid, each once: shared edges and faces make no copies.
+        EXPECT_EQ(refined.mesh.points.size(), static_cast<size_t>((2 * factor + 1) * (3 * factor + 1) * (2 * factor + 1)));
+        const HexTopology topology = build_topology(refined.mesh);
+        EXPECT_EQ(topology.n_nonmanifold_faces, 0);
+        EXPECT_EQ(topology.boundary.size(), static_cast<size_t>(2 * factor * factor * (6 + 6 + 4)));
+        EXPECT_NEAR(min_sj(refined.mesh), 1, 1e-12);
+    }
+}
+
+TEST(RefineFitted, a_factor_of_3_moves_the_new_boundary_points_onto_a_curved_surface)
+{
+    const HexMesh ball = ball_fitted_to_unit_sphere();
+    const TriMesh sphere = test::octahedron_sphere(5);
+    const SurfaceIndex index(sphere);
+    const RefinedMesh refined = refine_fitted(ball, index, std::vector<int>{3});
+    EXPECT_EQ(refined.mesh.hexes.size(), 27 * ball.hexes.size());
+    EXPECT_LT(boundary_hausdorff(refined.mesh, sphere, index),
+              0.5 * boundary_hausdorff(ball, sphere, index));
+    EXPECT_EQ(refined.stats.n_inverted, 0);
+    EXPECT_GT(min_sj(refined.mesh), 0.5 * min_sj(ball));
+}
+
 TEST(RefineFitted, moves_the_new_boundary_points_onto_a_curved_surface)
 {
     const HexMesh ball = ball_fitted_to_unit_sphere();

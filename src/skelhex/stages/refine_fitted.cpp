@@ -23,6 +23,17 @@ HexMesh split_every_hex(const HexMesh& mesh)
     return refine_structure(structure, 1).mesh;
 }
 
+/// Every hex split n x n x n, the input's points keeping their indices.
+HexMesh split_every_hex(const HexMesh& mesh, int n)
+{
+    if (n == 2) return split_every_hex(mesh);
+    TubularStructure structure;
+    structure.mesh = mesh;
+    structure.labels.assign(mesh.hexes.size(), HexLabel{});
+    structure.point_origin = mesh.points;
+    return subdivide_structure(structure, n).mesh;
+}
+
 std::vector<bool> boundary_points(const HexMesh& mesh)
 {
     std::vector<bool> on_boundary(mesh.points.size(), false);
@@ -39,14 +50,23 @@ RefinedMesh refine_fitted(const HexMesh& mesh,
                           int levels,
                           const RefineFittedOptions& options)
 {
+    return refine_fitted(mesh, index, std::vector<int>(static_cast<size_t>(std::max(levels, 0)), 2), options);
+}
+
+RefinedMesh refine_fitted(const HexMesh& mesh,
+                          const SurfaceIndex& index,
+                          const std::vector<int>& factors,
+                          const RefineFittedOptions& options)
+{
     const std::vector<double> input_sj = scaled_jacobians(mesh);
     const double input_min =
         input_sj.empty() ? 0 : *std::min_element(input_sj.begin(), input_sj.end());
     RefinedMesh result{mesh, boundary_points(mesh), {}, {}, {}};
     std::vector<bool> stopped_short(mesh.points.size(), false);
-    for (int level = 0; level < levels; ++level) {
+    for (const int factor : factors) {
         const size_t n_old = result.mesh.points.size();
-        result.mesh = split_every_hex(result.mesh);
+        result.mesh = split_every_hex(result.mesh, factor);
+        result.stats.factor *= factor;
         result.on_surface = boundary_points(result.mesh);
         stopped_short.resize(result.mesh.points.size(), false);
         const std::vector<double> edge = shortest_edge_lengths(result.mesh);

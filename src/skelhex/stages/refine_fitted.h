@@ -10,8 +10,8 @@ namespace skelhex {
 
 class SurfaceIndex;
 
-/// Refinement of a mesh already fitted to a surface: every hex split 2 x 2 x 2 (as gridding
-/// splits them), `levels` times, and after each split the new boundary points, which lie on the
+/// Refinement of a mesh already fitted to a surface: every hex split f x f x f for each factor
+/// f of `factors` in turn (2 as gridding splits them), and after each split the new boundary points, which lie on the
 /// chords and bilinear patches of the fitted boundary, moved to their closest point of the
 /// surface. A fine mesh made so keeps the fit and the quality of the fitted one, where
 /// projecting a fine grid from scratch folds many more quads over small features.
@@ -35,7 +35,8 @@ struct RefinedMesh {
     /// whose moves are large, should hold it; the optimiser may move it as an interior point.
     std::vector<bool> stopped_short;
     struct Stats {
-        int n_levels = 0;
+        int n_levels = 0;              ///< splits made
+        int factor = 1;                ///< their product: the refinement per direction
         int n_moved_points = 0;        ///< new boundary points moved onto the surface
         int n_short_moves = 0;         ///< of them, those stopped short of it by max_move
         double max_move_rel = 0;       ///< the largest distance to the closest point, over the
@@ -45,6 +46,12 @@ struct RefinedMesh {
     } stats;
 };
 
+RefinedMesh refine_fitted(const HexMesh& mesh,
+                          const SurfaceIndex& index,
+                          const std::vector<int>& factors,
+                          const RefineFittedOptions& options = {});
+
+/// `levels` splits 2 x 2 x 2.
 RefinedMesh refine_fitted(const HexMesh& mesh,
                           const SurfaceIndex& index,
                           int levels,

@@ -13,4 +13,9 @@ namespace skelhex {
 /// a + 2b + 4c at offset (a, b, c) of the hex's parametric cube.
 TubularStructure refine_structure(const TubularStructure& structure, int levels);
 
+/// Every hex split factor x factor x factor (any factor >= 1), its points and their origins
+/// trilinear in its corners, shared between neighbours; labels copied (level and sector kept).
+/// The input's points keep their indices.
+TubularStructure subdivide_structure(const TubularStructure& structure, int factor);
+
 }  // namespace skelhex
