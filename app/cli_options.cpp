@@ -38,6 +38,16 @@ const CLI::Validator distance_limit(
     },
     "DISTANCE[%]");
 
+const CLI::Validator edge_length(
+    [](std::string& text) {
+        const auto size = parse_distance_limit(text);
+        return size && size->value > 0
+                   ? std::string()
+                   : "'" + text + "' is not a size: give a length > 0, or a percentage of the "
+                                  "bounding-box diagonal such as 0.5%";
+    },
+    "LENGTH[%]");
+
 }  // namespace
 
 void declare_options(CLI::App& app, CommandLine& line)
@@ -55,9 +65,17 @@ void declare_options(CLI::App& app, CommandLine& line)
         ->required();
     mesh->add_option("SKELETON", line.mesh.skeleton, "Curve-skeleton (.skel, .cg, .cgr, polyline .obj)");
     mesh->add_option("-o,--output", line.mesh.output, "Hex mesh to write (.mesh, .vtk, .vtu, .msh)")->required();
-    mesh->add_option("-l,--level", line.mesh.level, "Uniform 2x2x2 splits of the coarse structure")
+    CLI::Option* level = mesh->add_option("-l,--level", line.mesh.level, "Uniform 2x2x2 splits of the coarse structure")
         ->check(CLI::Range(0, 5))
         ->capture_default_str();
+    CLI::Option* hexes = mesh->add_option("--hexes", line.mesh.hexes, "Target hex count instead of --level (the result within 20 %)")
+        ->check(CLI::Range(std::int64_t{1}, std::numeric_limits<std::int64_t>::max()))
+        ->excludes(level);
+    mesh->add_option("--size", line.mesh.size,
+                     "Target mean edge length instead of --level: absolute, or relative to the bounding-box diagonal with %")
+        ->check(edge_length)
+        ->excludes(level)
+        ->excludes(hexes);
     mesh->add_flag("--no-pillow", line.mesh.no_pillow, "Skip the padding layer");
     mesh->add_flag("--no-resolution-scaling", line.mesh.no_resolution_scaling,
                    "Split every part of the structure alike: no cones on tapering limbs (paper Sec. 5)");

@@ -46,6 +46,8 @@ struct MeshCommand {
     std::string skeleton;
     std::string output;
     int level = 2;
+    std::int64_t hexes = 0;  ///< target hex count instead of the level (0: none)
+    std::string size;        ///< target mean edge length instead of the level: "0.02" or "0.5%"
     bool no_pillow = false;
     bool no_resolution_scaling = false;
     bool recompute_radii = false;

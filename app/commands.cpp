@@ -68,6 +68,17 @@ CheckedSkeleton load_skeleton(const std::string& path)
     return checked;
 }
 
+double bounding_box_diagonal(const TriMesh& surface)
+{
+    if (surface.points.empty()) return 0;
+    Vec3 lo = surface.points[0], hi = surface.points[0];
+    for (const Vec3& p : surface.points) {
+        lo = lo.cwiseMin(p);
+        hi = hi.cwiseMax(p);
+    }
+    return (hi - lo).norm();
+}
+
 }  // namespace
 
 int run_mesh(const MeshCommand& command)
@@ -85,6 +96,10 @@ int run_mesh(const MeshCommand& command)
     options.skeleton.recompute_radii = command.recompute_radii;
     options.report_distance.n_samples = command.n_samples;
     options.max_hexes = command.max_hexes;
+    const double diagonal = bounding_box_diagonal(surface.mesh);
+    options.size.hexes = static_cast<double>(command.hexes);
+    if (!command.size.empty()) options.size.edge_length = parse_distance_limit(command.size)->absolute(diagonal);
+    options.max_distance = parse_distance_limit(command.max_distance)->absolute(diagonal);
     // Errors of the pipeline are the skeleton's when one is given, else the surface's.
     const std::string& blamed = skeleton ? command.skeleton : command.surface;
     const PipelineResult result = [&] {
@@ -97,10 +112,14 @@ int run_mesh(const MeshCommand& command)
                 });
             });
         } catch (const TooManyHexes& e) {
+            const bool sized = options.size.is_set();
             throw InputError(command.surface + ": the mesh would have " +
-                             std::to_string(e.n_hexes) + " hexes after gridding (level " +
-                             std::to_string(e.level) + "), more than --max-hexes " +
-                             std::to_string(e.limit) + ": lower --level or raise --max-hexes");
+                             std::to_string(e.n_hexes) +
+                             (sized ? " hexes at the size asked"
+                                    : " hexes after gridding (level " + std::to_string(e.level) + ")") +
+                             ", more than --max-hexes " + std::to_string(e.limit) +
+                             (sized ? ": ask for fewer hexes or raise --max-hexes"
+                                    : ": lower --level or raise --max-hexes"));
         }
     }();
     for (const auto& warning : result.prepared.warnings) log_warning("skeleton: " + warning);
@@ -116,6 +135,14 @@ int run_mesh(const MeshCommand& command)
     if (failures.empty()) return exit_ok;
     std::string reason;
     for (const std::string& failure : failures) reason += (reason.empty() ? "" : "; ") + failure;
+    const FidelityStats& fidelity = result.fidelity;
+    if (!fidelity.reached) {
+        reason += (fidelity.limited_by_max_hexes
+                       ? "; no refinement within --max-hexes " + std::to_string(command.max_hexes) + " reaches it"
+                       : "; no refinement tried reaches it") +
+                  " (the nearest mesh, the fitted one refined " + std::to_string(fidelity.factor) +
+                  " times per direction, was written)";
+    }
     log_error(command.output + " was written, but " + reason);
     return exit_quality;
 }

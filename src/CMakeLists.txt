@@ -25,6 +25,7 @@ add_library(skelhex
   skelhex/stages/boundary_coverage.cpp
   skelhex/stages/build_junction_block.cpp
   skelhex/stages/build_tubular_structure.cpp
+  skelhex/stages/choose_size.cpp
   skelhex/stages/clean_skeleton.cpp
   skelhex/stages/cone_templates.cpp
   skelhex/stages/contact_surface.cpp
@@ -39,6 +40,7 @@ add_library(skelhex
   skelhex/stages/refine_structure.cpp
   skelhex/stages/resample_skeleton.cpp
   skelhex/stages/smooth_interior.cpp
+  skelhex/stages/split_along_arcs.cpp
   skelhex/stages/split_levels.cpp
   skelhex/stages/terminal_cubes.cpp
   skelhex/stages/raise_worst.cpp

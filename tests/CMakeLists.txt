@@ -18,6 +18,9 @@ add_executable(skelhex_tests
   cli_contract_test.cpp
   perturbed_skeleton_test.cpp
   split_levels_test.cpp
+  split_along_arcs_test.cpp
+  size_target_test.cpp
+  fidelity_target_test.cpp
   pillow_test.cpp
   pipeline_retry_test.cpp
   project_to_surface_test.cpp

@@ -57,6 +57,8 @@ def main():
         command.append("--no-resolution-scaling")
     if row["variant"] == "level3":
         command += ["-l", "3"]
+    if model_gates.hexes_asked(row["variant"]):
+        command += ["--hexes", model_gates.hexes_asked(row["variant"])]
     if run(command) != 0:
         print("FAILED: skelhex mesh")
         return 1

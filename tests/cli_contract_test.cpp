@@ -84,6 +84,11 @@ TEST(CliContract, every_path_ends_with_the_readmes_exit_code_and_a_one_line_mess
         {"mesh " + surface + o + " --max-distance 5cm", 1, error + "--max-distance: '5cm' is not a distance"},
         {"mesh " + surface + o + " --max-distance -1", 1, error + "--max-distance: '-1' is not a distance"},
         {"mesh " + surface + o + " --max-hexes 0", 1, error + "--max-hexes: Value 0 not in range"},
+        {"mesh " + surface + o + " --hexes 0", 1, error + "--hexes: Value 0 not in range"},
+        {"mesh " + surface + o + " --hexes 5000 -l 3", 1, error + "--hexes excludes --level"},
+        {"mesh " + surface + o + " --size 0", 1, error + "--size: '0' is not a size"},
+        {"mesh " + surface + o + " --size 1cm", 1, error + "--size: '1cm' is not a size"},
+        {"mesh " + surface + o + " --size 1% --hexes 5000", 1, error + "--size excludes --hexes"},
         {"quality " + surface + " --samples 0", 1, error + "--samples: Value 0 not in range 1 to"},
         // Inputs that cannot be read: exit 2, naming the file.
         {"mesh " + test::quoted(missing) + o, 2, cannot_read(missing) + "no such file", out},
@@ -104,9 +109,11 @@ TEST(CliContract, every_path_ends_with_the_readmes_exit_code_and_a_one_line_mess
         // The resource guard stops after gridding.
         {"mesh " + surface + " " + skeleton + o + " --max-hexes 10", 2,
          error + example_surface.string() + ": the mesh would have ", out},
+        {"mesh " + surface + " " + skeleton + o + " --hexes 100000 --max-hexes 50000", 2,
+         error + example_surface.string() + ": the mesh would have ", out},
         // Success, and the gates that write the mesh but exit 4.
         {"mesh " + surface + " " + skeleton + o, 0, "", out},
-        {"mesh " + surface + " " + skeleton + o + " --max-distance 0.0001%", 4,
+        {"mesh " + surface + " " + skeleton + o + " --max-distance 0.0001% --max-hexes 20000", 4,
          error + out + " was written, but its Hausdorff distance to the surface", out},
         {"check " + surface + " " + skeleton, 0, ""},
         {"--version", 0, ""},
@@ -130,7 +137,7 @@ TEST(CliContract, the_summary_says_valid_only_within_the_distance)
     ASSERT_FALSE(test::text_lines(near.out).empty());
     EXPECT_EQ(test::text_lines(near.out).back(), "valid");
     const test::CliResult far =
-        test::run_cli("-q mesh " + files + " -o " + test::quoted(out) + " --max-distance 0.00001");
+        test::run_cli("-q mesh " + files + " -o " + test::quoted(out) + " --max-distance 0.00001 --max-hexes 20000");
     ASSERT_EQ(far.exit_code, 4) << far.err;
     EXPECT_EQ(test::text_lines(far.out).back().rfind("INVALID: too far from the surface", 0), 0u)
         << far.out;

@@ -16,6 +16,17 @@ VARIANT_TEXT = {"given": "its skeleton", "no-scaling": "its skeleton, no resolut
                 "extracted": "extracted skeleton", "level3": "its skeleton, -l 3 (8 times the hexes)"}
 
 
+def variant_text(variant):
+    """hexes=N: the surface and its skeleton with --hexes N."""
+    if variant.startswith("hexes="):
+        return f"its skeleton, --hexes {variant.removeprefix('hexes=')}"
+    return VARIANT_TEXT[variant]
+
+
+def hexes_asked(variant):
+    return variant.removeprefix("hexes=") if variant.startswith("hexes=") else None
+
+
 def load(path=TABLE):
     lines = [line for line in path.read_text().splitlines() if line and not line.startswith("#")]
     header = lines[0].split("\t")
@@ -25,6 +36,8 @@ def load(path=TABLE):
         if len(fields) != len(header):
             sys.exit(f"{path}: row {number} has {len(fields)} fields, the header {len(header)}")
         row = dict(zip(header, fields))
+        if hexes_asked(row["variant"]) is None and row["variant"] not in VARIANT_TEXT:
+            sys.exit(f"{path}: row {number} has an unknown variant {row['variant']}")
         for key in ("min_sj", "mean_sj", "mean_pct", "haus_pct"):
             row[key] = float(row[key])
         row["genus"] = int(row["genus"])
@@ -37,7 +50,7 @@ def load(path=TABLE):
 
 
 def model_name(row):
-    return row["name"].removesuffix("_extracted").removesuffix("_no_scaling").removesuffix("_level3")
+    return row["name"].removesuffix("_extracted").removesuffix("_no_scaling").removesuffix("_level3").removesuffix("_hexes")
 
 
 def readme_table(rows):
@@ -48,7 +61,7 @@ def readme_table(rows):
         if not row["surface"].startswith("../shared/"):
             continue
         paper = f"{row['paper']:.2f}" if row["paper"] is not None else "–"
-        out.append(f"| {model_name(row)} | {VARIANT_TEXT[row['variant']]} | {row['min_sj']:.2f} | {paper} | "
+        out.append(f"| {model_name(row)} | {variant_text(row['variant'])} | {row['min_sj']:.2f} | {paper} | "
                    f"{row['mean_sj']:.2f} | {row['mean_pct']:.3f} % | {row['haus_pct']:.2f} % | {row['genus']} |")
     out.append(END)
     return "\n".join(out)

@@ -3,6 +3,7 @@
 #include "skelhex/pipeline.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "skelhex/core/memory.h"
@@ -15,6 +16,7 @@
 #include "skelhex/stages/refine_fitted.h"
 #include "skelhex/stages/refine_structure.h"
 #include "skelhex/stages/smooth_interior.h"
+#include "skelhex/stages/split_along_arcs.h"
 
 namespace skelhex {
 namespace {
@@ -131,6 +133,14 @@ void mesh_from_projection(const TubularStructure& gridded,
 }
 
 
+/// The coarse structure gridded at `level`: with resolution scaling, its cones' templates and
+/// levels; a contact-surface junction comes already refined once (level 1) and stays uniform.
+GradedStructure grid(const TubularStructure& coarse, const std::vector<Cone>& cones, int level, bool scaled)
+{
+    if (scaled && coarse.level == 0) return grade_structure(coarse, cones, level);
+    return {refine_structure(coarse, std::max(0, level - coarse.level)), {}, {}};
+}
+
 int n_inverted(const HexMesh& mesh)
 {
     const std::vector<double> sj = scaled_jacobians(mesh);
@@ -160,21 +170,48 @@ void mesh_from_skeleton(const TriMesh& surface,
                ts.n_refined_blocks, " refined, ", ts.n_fallback_junctions,
                " on the contact-surface fallback, ", ts.n_uncontained_junctions, " uncontained)"));
 
-    // A contact-surface junction comes already refined once (level 1), and then stays uniform.
-    if (options.resolution_scaling && r.coarse.level == 0) {
+    if (options.resolution_scaling && r.coarse.level == 0)
         r.cones = detect_cones(r.coarse, r.prepared.skeleton, options.cones);
-        GradedStructure graded = grade_structure(r.coarse, r.cones, options.level);
-        r.grading = graded.stats;
-        r.gridded = std::move(graded.structure);
-    } else {
-        r.gridded = refine_structure(r.coarse, std::max(0, options.level - r.coarse.level));
+    GradedStructure graded = grid(r.coarse, r.cones, options.level, options.resolution_scaling);
+    auto n_hexes = static_cast<std::int64_t>(graded.structure.mesh.hexes.size());
+    if (options.size.hexes > 0) {
+        // Sections of 4 cells (level 2), or of 6 (level 1, every hex split 3 x 3 x 3), each with
+        // its layers split and a refinement; the one whose count and cells come nearer wins.
+        std::optional<SizeChoice> best;
+        ArcLayers best_layers;
+        for (const auto& [level, factor] : {std::pair{options.level, 1}, std::pair{options.level - 1, 3}}) {
+            if (level < 0) continue;
+            GradedStructure candidate = factor == 1 ? graded : grid(r.coarse, r.cones, level, options.resolution_scaling);
+            if (factor > 1) candidate.structure = subdivide_structure(candidate.structure, factor);
+            ArcLayers layers = find_arc_layers(candidate.structure);
+            SizeChoice choice = choose_size(layers, options.size.hexes, {.pillow = options.use_pillow});
+            choice.level = level;
+            choice.section_factor = factor;
+            if (best && !(choice.cost < best->cost)) continue;
+            best = std::move(choice);
+            best_layers = std::move(layers);
+            graded = std::move(candidate);
+        }
+        r.size = std::move(*best);
+        graded.structure = split_along_arcs(graded.structure, best_layers, r.size.layer_splits);
+        n_hexes = std::max(static_cast<std::int64_t>(graded.structure.mesh.hexes.size()), r.size.predicted_hexes);
     }
+    r.grading = graded.stats;
+    r.gridded = std::move(graded.structure);
     const GradingStats& gs = r.grading;
     report(clock, "gridding",
            cat("level ", r.gridded.level, ": ", r.gridded.mesh.hexes.size(), " hexes, cones ",
                gs.n_cones_1x1_to_2x2, " 1x1->2x2, ", gs.n_cones_2x2_to_4x4, " 2x2->4x4, ",
                gs.n_cones_finer, " finer, ", gs.n_cones_dropped, " dropped"));
-    const auto n_hexes = static_cast<std::int64_t>(r.gridded.mesh.hexes.size());
+    if (options.size.hexes > 0) {
+        const SizeChoice& sc = r.size;
+        report(clock, "size",
+               cat("level ", sc.level, ", hexes split ", sc.section_factor, " per direction, ",
+                   sc.n_layers_split, " of ", sc.n_layers, " layers split along the arcs (up to ",
+                   sc.max_layer_splits, ", cells ", sc.aspect, " times as long as wide): ",
+                   sc.fitted_hexes, " hexes fitted, refined by ", sc.refinement, ": ",
+                   sc.predicted_hexes, " hexes for ", sc.target_hexes));
+    }
     if (options.max_hexes > 0 && n_hexes > options.max_hexes)
         throw TooManyHexes(n_hexes, options.max_hexes, r.gridded.level);
 
@@ -255,6 +292,92 @@ void retry_with_smoothed_paths(const TriMesh& surface,
     r = std::move(again);
 }
 
+double hausdorff_of(const QualityReport& report)
+{
+    return report.distance ? report.distance->hausdorff : 0;
+}
+
+/// The refinement of `fitted` by `factor` per direction, mended and measured, into r.
+void refine_and_mend(const HexMesh& fitted,
+                     int factor,
+                     const TriMesh& surface,
+                     const SurfaceIndex& index,
+                     const PipelineOptions& options,
+                     PipelineResult& r,
+                     StageClock* clock)
+{
+    r.refined = refine_fitted(fitted, index, prime_factors(factor));
+    const RefinedMesh::Stats& fs = r.refined.stats;
+    report(clock, "refinement",
+           cat(fs.n_levels, " splits (", fs.factor, " per direction): ", r.refined.mesh.hexes.size(),
+               " hexes, ", fs.n_moved_points, " boundary points moved onto the surface (up to ",
+               fs.max_move_rel, " h, ", fs.n_short_moves, " stopped short), ", fs.n_inverted,
+               " inverted, ", fs.n_damaged, " below the fitted minimum SJ"));
+    const RefinedMesh& f = r.refined;
+    std::vector<bool> held(f.is_free.size()), locked(f.is_free.size());
+    for (size_t v = 0; v < f.is_free.size(); ++v) {
+        locked[v] = !f.is_free[v];
+        held[v] = locked[v] || f.stopped_short[v];
+    }
+    untangle_and_optimise(f.mesh, held, locked, f.on_surface, surface, index, options, r, clock);
+}
+
+/// While the final mesh is farther from the surface than options.max_distance, the fitted mesh
+/// refined by a larger factor: the one that a distance proportional to the edge length would
+/// need, at least one more and at most twice the last, at most what max_hexes allows. A mesh is kept when it is nearer
+/// and no less valid; the search stops when a refinement gains less than 10 %.
+void reach_max_distance(const HexMesh& fitted,
+                        const TriMesh& surface,
+                        const SurfaceIndex& index,
+                        const PipelineOptions& options,
+                        PipelineResult& r,
+                        StageClock& clock)
+{
+    FidelityStats& fs = r.fidelity;
+    fs.target = options.max_distance;
+    fs.first_distance = hausdorff_of(r.quality);
+    fs.factor = r.refined.stats.factor;
+    fs.reached = !(fs.target > 0) || fs.first_distance <= fs.target;
+    const double n_fitted = static_cast<double>(fitted.hexes.size());
+    const int max_factor = options.max_hexes > 0
+                               ? static_cast<int>(std::floor(std::cbrt(static_cast<double>(options.max_hexes) / n_fitted) + 1e-9))
+                               : 64;
+    int factor = fs.factor;
+    while (!fs.reached && fs.n_attempts < 4) {
+        const double distance = hausdorff_of(r.quality);
+        const int wanted = static_cast<int>(std::ceil(factor * distance / fs.target - 1e-9));
+        int next = std::clamp(wanted, factor + 1, 2 * factor);
+        if (next > max_factor) {
+            if (factor + 1 > max_factor) {
+                fs.limited_by_max_hexes = true;
+                break;
+            }
+            next = max_factor;
+        }
+        ++fs.n_attempts;
+        factor = next;
+        PipelineResult again;
+        refine_and_mend(fitted, factor, surface, index, options, again, nullptr);
+        again.quality = evaluate_quality(again.optimized.mesh, surface, index, options.report_distance);
+        const double after = hausdorff_of(again.quality);
+        const bool better = after < distance && n_inverted(again.optimized.mesh) <= n_inverted(r.optimized.mesh);
+        clock.done("fidelity", cat("refined by ", factor, ": ", again.optimized.mesh.hexes.size(), " hexes, Hausdorff ",
+                                   distance, " -> ", after, " (target ", fs.target, ")",
+                                   better ? ", kept" : ", not kept"));
+        if (better) {
+            r.refined = std::move(again.refined);
+            r.untangled = std::move(again.untangled);
+            r.optimized = std::move(again.optimized);
+            r.quality = std::move(again.quality);
+            fs.factor = factor;
+        }
+        fs.reached = hausdorff_of(r.quality) <= fs.target;
+        // A distance that refinement barely lowers comes from the shape of the fit, not from
+        // its size (a feature the structure misses): finer meshes would only cost more.
+        if (!(after < 0.9 * distance)) break;
+    }
+}
+
 }  // namespace
 
 TooManyHexes::TooManyHexes(std::int64_t n_hexes_, std::int64_t limit_, int level_)
@@ -294,28 +417,22 @@ PipelineResult run_pipeline(const TriMesh& surface,
 
     PipelineOptions fitting = options;
     fitting.level = std::min(options.level, options.fitted_level);
+    if (options.size.is_set()) {
+        fitting.level = options.fitted_level;
+        if (!(fitting.size.hexes > 0))
+            fitting.size.hexes = hexes_for_edge_length(enclosed_volume(surface), options.size.edge_length);
+    }
     mesh_from_skeleton(surface, index, fitting, r, &clock);
     if (r.skeleton_was_extracted)
         retry_with_smoothed_paths(surface, index, fitting, cleaned, r, clock);
-    if (options.level > fitting.level) {
-        r.refined = refine_fitted(r.optimized.mesh, index, options.level - fitting.level);
-        const RefinedMesh::Stats& fs = r.refined.stats;
-        clock.done("refinement",
-                   cat(fs.n_levels, " levels: ", r.refined.mesh.hexes.size(), " hexes, ",
-                       fs.n_moved_points, " boundary points moved onto the surface (up to ",
-                       fs.max_move_rel, " h, ", fs.n_short_moves, " stopped short), ", fs.n_inverted, " inverted, ", fs.n_damaged,
-                       " below the fitted minimum SJ"));
-        const RefinedMesh& f = r.refined;
-        std::vector<bool> held(f.is_free.size()), locked(f.is_free.size());
-        for (size_t v = 0; v < f.is_free.size(); ++v) {
-            locked[v] = !f.is_free[v];
-            held[v] = locked[v] || f.stopped_short[v];
-        }
-        untangle_and_optimise(f.mesh, held, locked, f.on_surface, surface, index, options, r,
-                              &clock);
-    }
+    // Levels above the fitted one, or a size target, refine the fitted mesh.
+    const int factor = options.size.is_set() ? r.size.refinement
+                                             : 1 << std::max(0, options.level - fitting.level);
+    const HexMesh fitted = r.optimized.mesh;
+    if (factor > 1) refine_and_mend(fitted, factor, surface, index, options, r, &clock);
     r.quality = evaluate_quality(r.optimized.mesh, surface, index, options.report_distance);
     clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));
+    reach_max_distance(fitted, surface, index, options, r, clock);
     return r;
 }
 

@@ -14,6 +14,7 @@
 #include "skelhex/mesh/tri_mesh.h"
 #include "skelhex/quality/quality_report.h"
 #include "skelhex/stages/build_tubular_structure.h"
+#include "skelhex/stages/choose_size.h"
 #include "skelhex/stages/detect_cones.h"
 #include "skelhex/stages/extract_skeleton.h"
 #include "skelhex/stages/grade_structure.h"
@@ -36,6 +37,15 @@ struct PipelineOptions {
     /// quality and fit; gridding finer and projecting from scratch folds quads over small
     /// features that the untangler then frees only by releasing the boundary from the surface.
     int fitted_level = 2;
+    /// A size instead of `level`: a hex count, or a mean edge length (the count that fills the
+    /// surface's volume with cubes of that edge); 0 for none. The structure is gridded at
+    /// fitted_level, its layers along the arcs split so that the cells stay near cubic, and
+    /// the fitted mesh refined by the integer factor that reaches the count (choose_size).
+    struct SizeTarget {
+        double hexes = 0;
+        double edge_length = 0;
+        bool is_set() const { return hexes > 0 || edge_length > 0; }
+    } size;
     /// Resolution scaling (paper Sec. 5): cones on tapering terminal branches, which are then
     /// split less; `level` is kept where the shape is thickest.
     bool resolution_scaling = true;
@@ -69,6 +79,20 @@ struct PipelineOptions {
     /// A structure with more hexes than this after gridding is refused before the projection
     /// (TooManyHexes); 0: no limit.
     std::int64_t max_hexes = 5'000'000;
+    /// A fidelity target, in the surface's units (0: none): when the final report's Hausdorff
+    /// distance is above it, the fitted mesh is refined by larger factors, each kept when it is
+    /// nearer, until the distance is within it or the next factor would exceed max_hexes.
+    double max_distance = 0;
+};
+
+/// What the fidelity target (PipelineOptions::max_distance) made the pipeline do.
+struct FidelityStats {
+    double target = 0;           ///< the largest Hausdorff distance asked, absolute; 0: none
+    double first_distance = 0;   ///< of the mesh at the chosen size
+    int n_attempts = 0;          ///< refinements tried for it
+    int factor = 1;              ///< refinement of the fitted mesh kept, per direction
+    bool reached = true;
+    bool limited_by_max_hexes = false;  ///< the next factor would have exceeded max_hexes
 };
 
 /// The gridded structure has more hexes than PipelineOptions::max_hexes.
@@ -96,13 +120,16 @@ struct PipelineResult {
     TubularStructure coarse;
     std::vector<Cone> cones;  ///< detected on the coarse structure (resolution scaling)
     GradingStats grading;
-    TubularStructure gridded;
+    TubularStructure gridded;  ///< with its layers split along the arcs for a size target
+    SizeChoice size;           ///< for a size target (refinement 1 and no splits otherwise)
     ProjectedMesh projected;
     HexMesh smoothed;
     PillowResult pillowed;
     UntangleResult untangled;
-    RaiseWorstResult optimized;  ///< of the refined mesh, when level > fitted_level
-    RefinedMesh refined;         ///< the optimised fitted mesh refined, when level > fitted_level
+    RaiseWorstResult optimized;  ///< of the refined mesh, when refined
+    /// The optimised fitted mesh refined, when level > fitted_level or a size target asks
+    RefinedMesh refined;
+    FidelityStats fidelity;
     int n_retries = 0;      ///< times the projection and what follows it were run again
     QualityReport quality;  ///< of optimized.mesh, the final mesh
     std::vector<StageReport> stages;

@@ -75,6 +75,22 @@ std::string pipeline_stats_json(const PipelineResult& r)
                                {"cones_finer", r.grading.n_cones_finer},
                                {"cones_dropped", r.grading.n_cones_dropped},
                                {"gridded_hexes", r.gridded.mesh.hexes.size()}};
+    j["size"] = {{"target_hexes", r.size.target_hexes},
+                 {"refinement", r.refined.stats.factor},
+                 {"aspect", r.size.aspect},
+                 {"layers", r.size.n_layers},
+                 {"layers_split", r.size.n_layers_split},
+                 {"max_layer_splits", r.size.max_layer_splits},
+                 {"fitted_hexes", r.size.fitted_hexes},
+                 {"predicted_hexes", r.size.predicted_hexes},
+                 {"refinement_splits", r.refined.stats.n_levels},
+                 {"hexes", r.mesh().hexes.size()}};
+    j["fidelity"] = {{"max_distance", r.fidelity.target},
+                     {"first_distance", r.fidelity.first_distance},
+                     {"attempts", r.fidelity.n_attempts},
+                     {"refinement", r.fidelity.factor},
+                     {"reached", r.fidelity.reached},
+                     {"limited_by_max_hexes", r.fidelity.limited_by_max_hexes}};
     const ProjectionStats& p = r.projected.stats;
     j["projection"] = {{"boundary_points", p.n_boundary_points},
                        {"closest_fallbacks", p.n_closest_fallbacks},
