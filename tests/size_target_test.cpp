@@ -41,9 +41,11 @@ TEST(ChooseSize, prime_factors_smallest_first)
 /// every hex split 3 x 3 x 3 (sections of 4 and of 6 cells).
 SizeChoice best_choice(const std::vector<ArcLayers>& candidates, double target)
 {
-    SizeChoice best = choose_size(candidates[0], target);
+    const SplitCounts plain = split_counts(candidates[0], std::vector<int>(candidates[0].layers.size(), 1));
+    const ChooseSizeOptions options{.reference_fitted_hexes = static_cast<double>(plain.n_hexes + plain.n_boundary_quads)};
+    SizeChoice best = choose_size(candidates[0], target, options);
     for (size_t i = 1; i < candidates.size(); ++i) {
-        SizeChoice choice = choose_size(candidates[i], target);
+        SizeChoice choice = choose_size(candidates[i], target, options);
         if (choice.cost < best.cost) best = choice;
     }
     return best;
@@ -66,8 +68,10 @@ TEST(ChooseSize, every_count_from_the_default_to_200_times_it_is_predicted_withi
                                               choice.refinement * choice.fitted_hexes);
         EXPECT_GE(choice.aspect, ChooseSizeOptions{}.min_aspect);
     }
-    // Eight times the default: the fitted mesh refined 2 x 2 x 2, as -l 3.
-    EXPECT_EQ(choose_size(candidates[0], 8 * fitted).refinement, 2);
+    // Eight times the default: the default's fitted mesh refined 2 x 2 x 2, as -l 3.
+    const SizeChoice eight = best_choice(candidates, 8 * fitted);
+    EXPECT_EQ(eight.refinement, 2);
+    EXPECT_EQ(eight.fitted_hexes, static_cast<std::int64_t>(fitted));
     // With sections of 4 cells only, the counts between 4 and 7 times the default are missed.
     EXPECT_GT(std::abs(static_cast<double>(choose_size(candidates[0], 5.5 * fitted).predicted_hexes) / (5.5 * fitted) - 1), 0.2);
 }
@@ -91,13 +95,13 @@ TEST(SizeTarget, a_hex_count_is_met_within_20_percent_on_five_shapes)
     for (const Shape& shape : five_shapes()) {
         SCOPED_TRACE(shape.name);
         PipelineOptions options;
-        options.size.hexes = 6000;
+        options.size.hexes = 3500;
         const PipelineResult r = run_pipeline(repair_surface(shape.example.surface).mesh, shape.example.skeleton, options);
         const double n = static_cast<double>(r.mesh().hexes.size());
         EXPECT_NEAR(n / options.size.hexes, 1, 0.2);
         EXPECT_EQ(static_cast<std::int64_t>(r.mesh().hexes.size()), r.size.predicted_hexes);
         EXPECT_TRUE(r.quality.is_valid());
-        std::cout << shape.name << ": " << n << " hexes for 6000 (fitted " << r.size.fitted_hexes
+        std::cout << shape.name << ": " << n << " hexes for 3500 (fitted " << r.size.fitted_hexes
                   << ", refined by " << r.size.refinement << ", aspect " << r.size.aspect << "), min SJ "
                   << r.quality.min_sj << "\n";
     }

@@ -179,12 +179,18 @@ void mesh_from_skeleton(const TriMesh& surface,
         // its layers split and a refinement; the one whose count and cells come nearer wins.
         std::optional<SizeChoice> best;
         ArcLayers best_layers;
+        double reference = 0;  // the fitted count at options.level, layers unsplit
         for (const auto& [level, factor] : {std::pair{options.level, 1}, std::pair{options.level - 1, 3}}) {
             if (level < 0) continue;
             GradedStructure candidate = factor == 1 ? graded : grid(r.coarse, r.cones, level, options.resolution_scaling);
             if (factor > 1) candidate.structure = subdivide_structure(candidate.structure, factor);
             ArcLayers layers = find_arc_layers(candidate.structure);
-            SizeChoice choice = choose_size(layers, options.size.hexes, {.pillow = options.use_pillow});
+            if (factor == 1) {
+                const SplitCounts plain = split_counts(layers, std::vector<int>(layers.layers.size(), 1));
+                reference = static_cast<double>(plain.n_hexes + (options.use_pillow ? plain.n_boundary_quads : 0));
+            }
+            SizeChoice choice = choose_size(layers, options.size.hexes,
+                                            {.pillow = options.use_pillow, .reference_fitted_hexes = reference});
             choice.level = level;
             choice.section_factor = factor;
             if (best && !(choice.cost < best->cost)) continue;

@@ -23,29 +23,64 @@ double hexes_for_edge_length(double volume, double edge_length)
     return edge_length > 0 ? volume / (edge_length * edge_length * edge_length) : 0;
 }
 
+namespace {
+
+/// Over the hexes of the layers, the mean of |ln| (or of ln) of their cells' length along the
+/// arc over their width, after the splits.
+double mean_log_aspect(const ArcLayers& layers, const std::vector<int>& splits, bool absolute = true)
+{
+    double sum = 0, weight = 0;
+    for (size_t i = 0; i < layers.layers.size(); ++i) {
+        const ArcLayers::Layer& l = layers.layers[i];
+        if (!(l.along > 0 && l.across > 0)) continue;
+        const double log_aspect = std::log(l.along / (splits[i] * l.across));
+        sum += l.n_hexes * (absolute ? std::abs(log_aspect) : log_aspect);
+        weight += l.n_hexes;
+    }
+    return weight > 0 ? sum / weight : 0;
+}
+
+double mean_signed_log_aspect(const ArcLayers& layers, const std::vector<int>& splits)
+{
+    return mean_log_aspect(layers, splits, false);
+}
+
+}  // namespace
+
 SizeChoice choose_size(const ArcLayers& layers, double target_hexes, const ChooseSizeOptions& options)
 {
     SizeChoice best;
     best.target_hexes = target_hexes;
     double best_cost = std::numeric_limits<double>::infinity();
     const int n_aspects = 48;
-    for (int n = 1; n <= options.max_refinement; ++n) {
-        const double cube = static_cast<double>(n) * n * n;
-        for (int i = 0; i <= n_aspects; ++i) {
-            const double aspect = options.min_aspect *
-                std::pow(options.max_aspect / options.min_aspect, static_cast<double>(i) / n_aspects);
-            std::vector<int> splits = layer_splits(layers, aspect);
-            const SplitCounts counts = split_counts(layers, splits);
-            const std::int64_t fitted = counts.n_hexes + (options.pillow ? counts.n_boundary_quads : 0);
-            const double predicted = cube * static_cast<double>(fitted);
-            const double cost = std::abs(std::log(predicted / std::max(target_hexes, 1.0))) +
-                                options.shape_weight * std::abs(std::log(aspect));
+    const SplitCounts plain = split_counts(layers, std::vector<int>(layers.layers.size(), 1));
+    const double reference = options.reference_fitted_hexes > 0
+                                 ? options.reference_fitted_hexes
+                                 : static_cast<double>(plain.n_hexes + (options.pillow ? plain.n_boundary_quads : 0));
+    // The aspects asked, and the layers left as they are (the default's fitted mesh).
+    std::vector<double> aspects;
+    for (int i = 0; i <= n_aspects; ++i)
+        aspects.push_back(options.min_aspect * std::pow(options.max_aspect / options.min_aspect, static_cast<double>(i) / n_aspects));
+    aspects.push_back(std::numeric_limits<double>::infinity());
+    for (const double aspect : aspects) {
+        std::vector<int> splits = std::isinf(aspect) ? std::vector<int>(layers.layers.size(), 1) : layer_splits(layers, aspect);
+        const SplitCounts counts = split_counts(layers, splits);
+        const std::int64_t fitted = counts.n_hexes + (options.pillow ? counts.n_boundary_quads : 0);
+        const double shape = mean_log_aspect(layers, splits);
+        for (int n = 1; n <= options.max_refinement; ++n) {
+            const double predicted = static_cast<double>(n) * n * n * static_cast<double>(fitted);
+            const double miss = std::abs(std::log(predicted / std::max(target_hexes, 1.0)));
+            const double cost =
+                miss > std::log(options.count_tolerance)
+                    ? 10 + miss
+                    : 0.2 * miss + options.shape_weight * shape +
+                          options.fit_weight * std::max(0.0, std::log(static_cast<double>(fitted) / reference));
             if (!(cost < best_cost)) continue;
             best_cost = cost;
             best.cost = cost;
             best.refinement = n;
-            best.aspect = aspect;
-            best.layer_splits = std::move(splits);
+            best.aspect = std::isinf(aspect) ? std::exp(mean_signed_log_aspect(layers, splits)) : aspect;
+            best.layer_splits = splits;
             best.fitted_hexes = fitted;
             best.predicted_hexes = static_cast<std::int64_t>(predicted);
         }

@@ -21,9 +21,16 @@ struct ChooseSizeOptions {
     int max_refinement = 16;  ///< the largest factor of the fitted mesh's refinement
     double min_aspect = 0.3;  ///< cells at most this much shorter along the arc than across ...
     double max_aspect = 2.5;  ///< ... and at most this much longer
-    /// Cost of a cell shape away from a cube, per unit of |ln aspect|, against |ln| of the
-    /// count's ratio to the target: near-cubic cells win unless the count misses by more.
+    /// Counts within this ratio of the target are all acceptable; among them the choice weighs
+    /// the cells' shape and the fitted mesh's size, beyond it the count alone.
+    double count_tolerance = 1.15;
+    /// Cost of cells away from cubes, per unit of the mean |ln aspect| over the layers' hexes.
     double shape_weight = 0.1;
+    /// Cost of fitting a finer mesh than `reference_fitted_hexes` (the default level's), per
+    /// unit of ln of the ratio: projecting finer grids folds more quads over small features
+    /// (CACTUS fitted at 6 x 6 cells a section: min SJ .21), refining the fitted mesh does not.
+    double fit_weight = 0.2;
+    double reference_fitted_hexes = 0;  ///< 0: these layers unsplit
 };
 
 /// How a target hex count is reached from a gridded structure: its layers along the arcs
@@ -37,13 +44,14 @@ struct SizeChoice {
     int section_factor = 1;
     int refinement = 1;                ///< factor of the fitted mesh's refinement, per direction
     double aspect = 1;                 ///< cell length along the arc over across, as targeted
+                                       ///< (layers unsplit: their geometric mean)
     std::vector<int> layer_splits;     ///< per layer of the ArcLayers
     std::int64_t fitted_hexes = 0;     ///< of the fitted mesh, pillow included
     std::int64_t predicted_hexes = 0;  ///< of the final mesh
     int n_layers = 0;
     int n_layers_split = 0;
     int max_layer_splits = 1;
-    double cost = 0;  ///< |ln(predicted / target)| + shape_weight |ln aspect|: the lower the better
+    double cost = 0;  ///< the lower the better (ChooseSizeOptions)
 };
 
 SizeChoice choose_size(const ArcLayers& layers,
