@@ -85,10 +85,10 @@ TEST(CliContract, every_path_ends_with_the_readmes_exit_code_and_a_one_line_mess
         {"mesh " + surface + o + " --max-distance -1", 1, error + "--max-distance: '-1' is not a distance"},
         {"mesh " + surface + o + " --max-hexes 0", 1, error + "--max-hexes: Value 0 not in range"},
         {"mesh " + surface + o + " --hexes 0", 1, error + "--hexes: Value 0 not in range"},
-        {"mesh " + surface + o + " --hexes 5000 -l 3", 1, error + "--hexes excludes --level"},
+        {"mesh " + surface + o + " --hexes 5000 -l 3", 1, error + "--level excludes --hexes"},
         {"mesh " + surface + o + " --size 0", 1, error + "--size: '0' is not a size"},
         {"mesh " + surface + o + " --size 1cm", 1, error + "--size: '1cm' is not a size"},
-        {"mesh " + surface + o + " --size 1% --hexes 5000", 1, error + "--size excludes --hexes"},
+        {"mesh " + surface + o + " --size 1% --hexes 5000", 1, error + "--hexes excludes --size"},
         {"quality " + surface + " --samples 0", 1, error + "--samples: Value 0 not in range 1 to"},
         // Inputs that cannot be read: exit 2, naming the file.
         {"mesh " + test::quoted(missing) + o, 2, cannot_read(missing) + "no such file", out},
