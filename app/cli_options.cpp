@@ -85,11 +85,11 @@ void declare_options(CLI::App& app, CommandLine& line)
     mesh->add_option("--min-sj", line.mesh.min_sj, "Exit with code 4 when some hex has scaled Jacobian <= this value (default 0)")
         ->check(CLI::Range(-1.0, 1.0));
     mesh->add_option("--max-distance", line.mesh.max_distance,
-                     "Exit with code 4 when the Hausdorff distance to the surface is above this: absolute, or relative to the bounding-box diagonal with %")
+                     "Refine a mesh farther from the surface than this (Hausdorff distance: absolute, or relative to the bounding-box diagonal with %); exit with code 4 when no refinement within --max-hexes reaches it")
         ->check(distance_limit)
         ->capture_default_str();
     mesh->add_option("--max-hexes", line.mesh.max_hexes,
-                     "Stop with code 2 when gridding gives more hexes than this")
+                     "Stop with code 2 when gridding or the size asked gives more hexes than this; no refinement for --max-distance beyond it")
         ->check(CLI::Range(std::int64_t{1}, std::numeric_limits<std::int64_t>::max()))
         ->capture_default_str();
     mesh->add_option("--samples", line.mesh.n_samples, "Surface samples per side for the reported distance")

@@ -70,6 +70,9 @@ RefinedMesh refine_fitted(const HexMesh& mesh,
         result.on_surface = boundary_points(result.mesh);
         stopped_short.resize(result.mesh.points.size(), false);
         const std::vector<double> edge = shortest_edge_lengths(result.mesh);
+        // The sag of a chord at its new points is about the same for every factor, their
+        // shortest edge 2 / factor of a factor 2's: the move allowed keeps the same length.
+        const double max_move = options.max_move * factor / 2;
         const size_t n_new = result.mesh.points.size() - n_old;
         std::vector<double> move(n_new, 0);
         parallel_for(n_new, [&](size_t begin, size_t end) {
@@ -79,7 +82,7 @@ RefinedMesh refine_fitted(const HexMesh& mesh,
                 Vec3& p = result.mesh.points[v];
                 const Vec3 to_foot = index.closest_point(p).point - p;
                 move[i] = to_foot.norm() / edge[v];
-                p += std::min(1.0, options.max_move / move[i]) * to_foot;
+                p += std::min(1.0, max_move / move[i]) * to_foot;
             }
         });
         result.stats.n_moved_points += static_cast<int>(
@@ -87,7 +90,7 @@ RefinedMesh refine_fitted(const HexMesh& mesh,
                           result.on_surface.end(), [](bool b) { return b; }));
         for (size_t i = 0; i < n_new; ++i) {
             result.stats.max_move_rel = std::max(result.stats.max_move_rel, move[i]);
-            if (move[i] <= options.max_move) continue;
+            if (move[i] <= max_move) continue;
             ++result.stats.n_short_moves;
             stopped_short[n_old + i] = true;
         }
