@@ -107,6 +107,19 @@ TEST(SizeTarget, a_hex_count_is_met_within_20_percent_on_five_shapes)
     }
 }
 
+TEST(SizeTarget, fewer_hexes_than_the_default_come_from_coarser_levels)
+{
+    const test::Example tube = test::bent_tube();
+    const TriMesh surface = repair_surface(tube.surface).mesh;
+    const PipelineResult plain = run_pipeline(surface, tube.skeleton);
+    PipelineOptions options;
+    options.size.hexes = static_cast<double>(plain.mesh().hexes.size()) / 4;
+    const PipelineResult r = run_pipeline(surface, tube.skeleton, options);
+    EXPECT_NEAR(static_cast<double>(r.mesh().hexes.size()) / options.size.hexes, 1, 0.2);
+    EXPECT_LT(r.size.level, 2);
+    EXPECT_TRUE(r.quality.is_valid());
+}
+
 TEST(SizeTarget, a_mean_edge_length_is_met_within_25_percent)
 {
     const test::Example tube = test::bent_tube();

@@ -175,17 +175,20 @@ void mesh_from_skeleton(const TriMesh& surface,
     GradedStructure graded = grid(r.coarse, r.cones, options.level, options.resolution_scaling);
     auto n_hexes = static_cast<std::int64_t>(graded.structure.mesh.hexes.size());
     if (options.size.hexes > 0) {
-        // Sections of 4 cells (level 2), or of 6 (level 1, every hex split 3 x 3 x 3), each with
-        // its layers split and a refinement; the one whose count and cells come nearer wins.
+        // Sections of 4 cells (level 2), of 6 (level 1, every hex split 3 x 3 x 3), or for fewer
+        // hexes than the default's, of 2 and 1 (levels 1 and 0), each with its layers split and a
+        // refinement; the one whose count and cells come nearer wins.
         std::optional<SizeChoice> best;
         ArcLayers best_layers;
         double reference = 0;  // the fitted count at options.level, layers unsplit
-        for (const auto& [level, factor] : {std::pair{options.level, 1}, std::pair{options.level - 1, 3}}) {
+        for (const auto& [level, factor] : {std::pair{options.level, 1}, std::pair{options.level - 1, 3},
+                                            std::pair{options.level - 1, 1}, std::pair{options.level - 2, 1}}) {
             if (level < 0) continue;
-            GradedStructure candidate = factor == 1 ? graded : grid(r.coarse, r.cones, level, options.resolution_scaling);
+            GradedStructure candidate =
+                level == options.level && factor == 1 ? graded : grid(r.coarse, r.cones, level, options.resolution_scaling);
             if (factor > 1) candidate.structure = subdivide_structure(candidate.structure, factor);
             ArcLayers layers = find_arc_layers(candidate.structure);
-            if (factor == 1) {
+            if (level == options.level && factor == 1) {
                 const SplitCounts plain = split_counts(layers, std::vector<int>(layers.layers.size(), 1));
                 reference = static_cast<double>(plain.n_hexes + (options.use_pillow ? plain.n_boundary_quads : 0));
             }

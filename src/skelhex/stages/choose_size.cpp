@@ -67,6 +67,8 @@ SizeChoice choose_size(const ArcLayers& layers, double target_hexes, const Choos
         const SplitCounts counts = split_counts(layers, splits);
         const std::int64_t fitted = counts.n_hexes + (options.pillow ? counts.n_boundary_quads : 0);
         const double shape = mean_log_aspect(layers, splits);
+        const double finer = std::log(static_cast<double>(fitted) / reference);
+        const double fit_cost = finer > 0 ? options.fit_weight * finer : -options.coarse_fit_weight * finer;
         for (int n = 1; n <= options.max_refinement; ++n) {
             const double predicted = static_cast<double>(n) * n * n * static_cast<double>(fitted);
             const double miss = std::abs(std::log(predicted / std::max(target_hexes, 1.0)));
@@ -74,7 +76,7 @@ SizeChoice choose_size(const ArcLayers& layers, double target_hexes, const Choos
                 miss > std::log(options.count_tolerance)
                     ? 10 + miss
                     : 0.2 * miss + options.shape_weight * shape +
-                          options.fit_weight * std::max(0.0, std::log(static_cast<double>(fitted) / reference));
+                          fit_cost;
             if (!(cost < best_cost)) continue;
             best_cost = cost;
             best.cost = cost;

@@ -30,6 +30,9 @@ struct ChooseSizeOptions {
     /// unit of ln of the ratio: projecting finer grids folds more quads over small features
     /// (CACTUS fitted at 6 x 6 cells a section: min SJ .21), refining the fitted mesh does not.
     double fit_weight = 0.2;
+    /// ... and of fitting a coarser one: its sections follow the surface less closely
+    /// (2 x 2 cells a section), so it serves only counts below the default's.
+    double coarse_fit_weight = 1.0;
     double reference_fitted_hexes = 0;  ///< 0: these layers unsplit
 };
 
