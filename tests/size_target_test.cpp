@@ -112,12 +112,15 @@ TEST(SizeTarget, fewer_hexes_than_the_default_come_from_coarser_levels)
     const test::Example tube = test::bent_tube();
     const TriMesh surface = repair_surface(tube.surface).mesh;
     const PipelineResult plain = run_pipeline(surface, tube.skeleton);
-    PipelineOptions options;
-    options.size.hexes = static_cast<double>(plain.mesh().hexes.size()) / 4;
-    const PipelineResult r = run_pipeline(surface, tube.skeleton, options);
-    EXPECT_NEAR(static_cast<double>(r.mesh().hexes.size()) / options.size.hexes, 1, 0.2);
-    EXPECT_LT(r.size.level, 2);
-    EXPECT_TRUE(r.quality.is_valid());
+    for (const double fraction : {1 / 5.0, 1 / 8.0}) {
+        SCOPED_TRACE(fraction);
+        PipelineOptions options;
+        options.size.hexes = fraction * static_cast<double>(plain.mesh().hexes.size());
+        const PipelineResult r = run_pipeline(surface, tube.skeleton, options);
+        EXPECT_NEAR(static_cast<double>(r.mesh().hexes.size()) / options.size.hexes, 1, 0.2);
+        EXPECT_LT(r.size.level, 2);
+        EXPECT_TRUE(r.quality.is_valid());
+    }
 }
 
 TEST(SizeTarget, a_mean_edge_length_is_met_within_25_percent)
