@@ -54,9 +54,13 @@ SizeChoice choose_size(const ArcLayers& layers, double target_hexes, const Choos
     double best_cost = std::numeric_limits<double>::infinity();
     const int n_aspects = 48;
     const SplitCounts plain = split_counts(layers, std::vector<int>(layers.layers.size(), 1));
-    const double reference = options.reference_fitted_hexes > 0
-                                 ? options.reference_fitted_hexes
-                                 : static_cast<double>(plain.n_hexes + (options.pillow ? plain.n_boundary_quads : 0));
+    const double reference = std::max(
+        1.0, options.reference_fitted_hexes > 0
+                 ? options.reference_fitted_hexes
+                 : static_cast<double>(plain.n_hexes + (options.pillow ? plain.n_boundary_quads : 0)));
+    best.layer_splits.assign(layers.layers.size(), 1);
+    best.fitted_hexes = plain.n_hexes + (options.pillow ? plain.n_boundary_quads : 0);
+    best.predicted_hexes = best.fitted_hexes;
     // The aspects asked, and the layers left as they are (the default's fitted mesh).
     std::vector<double> aspects;
     for (int i = 0; i <= n_aspects; ++i)
@@ -67,7 +71,7 @@ SizeChoice choose_size(const ArcLayers& layers, double target_hexes, const Choos
         const SplitCounts counts = split_counts(layers, splits);
         const std::int64_t fitted = counts.n_hexes + (options.pillow ? counts.n_boundary_quads : 0);
         const double shape = mean_log_aspect(layers, splits);
-        const double finer = std::log(static_cast<double>(fitted) / reference);
+        const double finer = std::log(std::max(static_cast<double>(fitted), 1.0) / reference);
         const double fit_cost = finer > 0 ? options.fit_weight * finer : -options.coarse_fit_weight * finer;
         for (int n = 1; n <= options.max_refinement; ++n) {
             const double predicted = static_cast<double>(n) * n * n * static_cast<double>(fitted);
