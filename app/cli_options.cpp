@@ -68,7 +68,7 @@ void declare_options(CLI::App& app, CommandLine& line)
     CLI::Option* level = mesh->add_option("-l,--level", line.mesh.level, "Uniform 2x2x2 splits of the coarse structure")
         ->check(CLI::Range(0, 5))
         ->capture_default_str();
-    CLI::Option* hexes = mesh->add_option("--hexes", line.mesh.hexes, "Target hex count instead of --level (the result within 20 %)")
+    CLI::Option* hexes = mesh->add_option("--hexes", line.mesh.hexes, "Target hex count instead of --level (the result within 20 %, unless the finer fit it needs is worse than the default level's)")
         ->check(CLI::Range(std::int64_t{1}, std::numeric_limits<std::int64_t>::max()))
         ->excludes(level);
     mesh->add_option("--size", line.mesh.size,

@@ -387,6 +387,49 @@ void reach_max_distance(const HexMesh& fitted,
     }
 }
 
+/// A fit at a gridding finer along the arcs or across than the default's projects more rays
+/// across small features and can fold quads that the untangler frees only by releasing the
+/// boundary (ARMADILLO at 1.8 times the default count: min SJ .07, Hausdorff 9 %). So that mesh
+/// is compared with the default's fit, and when it is worse, the default's is kept and refined
+/// by the factor nearest the count asked, which then misses it.
+void fall_back_to_default_fit(const TriMesh& surface,
+                              const SurfaceIndex& index,
+                              const PipelineOptions& fitting,
+                              PipelineResult& r,
+                              StageClock& clock)
+{
+    PipelineOptions plain_options = fitting;
+    plain_options.size = {};
+    PipelineResult plain;
+    plain.input_skeleton = r.input_skeleton;
+    plain.skeleton_was_extracted = r.skeleton_was_extracted;
+    plain.skeleton_smoothing_rounds = r.skeleton_smoothing_rounds;
+    mesh_from_skeleton(surface, index, plain_options, plain, nullptr);
+    const double sized_min = r.optimized.stats.min_sj_after, plain_min = plain.optimized.stats.min_sj_after;
+    const double sized_distance = boundary_distance(r.optimized.mesh, surface, index);
+    const double plain_distance = boundary_distance(plain.optimized.mesh, surface, index);
+    const bool worse = sized_min < 0.9 * plain_min || n_inverted(r.optimized.mesh) > n_inverted(plain.optimized.mesh) ||
+                       sized_distance > 1.1 * plain_distance;
+    clock.done("size check", cat("fitted at the size chosen: min SJ ", sized_min, ", ", 100 * sized_distance,
+                                 " % off; at the default: ", plain_min, ", ", 100 * plain_distance, " %",
+                                 worse ? ": the default's kept" : ""));
+    if (!worse) return;
+    SizeChoice choice = r.size;
+    const auto fitted = static_cast<std::int64_t>(plain.optimized.mesh.hexes.size());
+    choice.refinement = std::max(1, static_cast<int>(std::lround(std::cbrt(choice.target_hexes / static_cast<double>(fitted)))));
+    choice.level = fitting.level;
+    choice.section_factor = 1;
+    choice.layer_splits.clear();
+    choice.n_layers_split = 0;
+    choice.max_layer_splits = 1;
+    choice.fitted_hexes = fitted;
+    choice.predicted_hexes = fitted * choice.refinement * choice.refinement * choice.refinement;
+    choice.fell_back = true;
+    plain.stages = std::move(r.stages);
+    r = std::move(plain);
+    r.size = std::move(choice);
+}
+
 }  // namespace
 
 TooManyHexes::TooManyHexes(std::int64_t n_hexes_, std::int64_t limit_, int level_)
@@ -434,6 +477,9 @@ PipelineResult run_pipeline(const TriMesh& surface,
     mesh_from_skeleton(surface, index, fitting, r, &clock);
     if (r.skeleton_was_extracted)
         retry_with_smoothed_paths(surface, index, fitting, cleaned, r, clock);
+    // A fit finer than the default's is checked against it (coarser ones are asked to be worse).
+    if (options.size.is_set() && (r.size.section_factor != 1 || (r.size.level == fitting.level && r.size.n_layers_split > 0)))
+        fall_back_to_default_fit(surface, index, fitting, r, clock);
     // Levels above the fitted one, or a size target, refine the fitted mesh.
     const int factor = options.size.is_set() ? r.size.refinement
                                              : 1 << std::max(0, options.level - fitting.level);

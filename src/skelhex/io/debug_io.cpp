@@ -82,6 +82,7 @@ std::string pipeline_stats_json(const PipelineResult& r)
                  {"layers_split", r.size.n_layers_split},
                  {"max_layer_splits", r.size.max_layer_splits},
                  {"fitted_hexes", r.size.fitted_hexes},
+                 {"fell_back_to_default_fit", r.size.fell_back},
                  {"predicted_hexes", r.size.predicted_hexes},
                  {"refinement_splits", r.refined.stats.n_levels},
                  {"hexes", r.mesh().hexes.size()}};

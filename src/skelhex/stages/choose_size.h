@@ -55,6 +55,10 @@ struct SizeChoice {
     int n_layers_split = 0;
     int max_layer_splits = 1;
     double cost = 0;  ///< the lower the better (ChooseSizeOptions)
+    /// Set by the pipeline: the mesh fitted at the chosen gridding was worse than the default's
+    /// (min SJ below 0.9 of it, more inverted hexes, or over 10 % farther from the surface), so
+    /// the default's fitted mesh was refined instead, by the factor nearest the count.
+    bool fell_back = false;
 };
 
 SizeChoice choose_size(const ArcLayers& layers,
