@@ -38,6 +38,16 @@ const CLI::Validator distance_limit(
     },
     "DISTANCE[%]");
 
+const CLI::Validator edge_length(
+    [](std::string& text) {
+        const auto size = parse_distance_limit(text);
+        return size && size->value > 0
+                   ? std::string()
+                   : "'" + text + "' is not a size: give a length > 0, or a percentage of the "
+                                  "bounding-box diagonal such as 0.5%";
+    },
+    "LENGTH[%]");
+
 }  // namespace
 
 void declare_options(CLI::App& app, CommandLine& line)
@@ -77,9 +87,17 @@ void declare_options(CLI::App& app, CommandLine& line)
         mesh->add_flag("--ascii", line.mesh.ascii, "Write .vtu as ASCII (binary by default)");
     mesh->add_flag("--binary", line.mesh.binary, "Write .msh as Gmsh 4.1 binary (ASCII by default)")
         ->excludes(ascii);
-    mesh->add_option("-l,--level", line.mesh.level, "Uniform 2x2x2 splits of the coarse structure")
+    CLI::Option* level = mesh->add_option("-l,--level", line.mesh.level, "Uniform 2x2x2 splits of the coarse structure")
         ->check(CLI::Range(0, 5))
         ->capture_default_str();
+    CLI::Option* hexes = mesh->add_option("--hexes", line.mesh.hexes, "Target hex count instead of --level (the result within 20 %, unless the finer fit it needs is worse than the default level's)")
+        ->check(CLI::Range(std::int64_t{1}, std::numeric_limits<std::int64_t>::max()))
+        ->excludes(level);
+    mesh->add_option("--size", line.mesh.size,
+                     "Target mean edge length instead of --level: absolute, or relative to the bounding-box diagonal with %")
+        ->check(edge_length)
+        ->excludes(level)
+        ->excludes(hexes);
     mesh->add_flag("--no-pillow", line.mesh.no_pillow, "Skip the padding layer");
     mesh->add_flag("--no-resolution-scaling", line.mesh.no_resolution_scaling,
                    "Split every part of the structure alike: no cones on tapering limbs (paper Sec. 5)");
@@ -89,11 +107,11 @@ void declare_options(CLI::App& app, CommandLine& line)
     mesh->add_option("--min-sj", line.mesh.min_sj, "Exit with code 4 when some hex has scaled Jacobian <= this value (default 0)")
         ->check(CLI::Range(-1.0, 1.0));
     mesh->add_option("--max-distance", line.mesh.max_distance,
-                     "Exit with code 4 when the Hausdorff distance to the surface is above this: absolute, or relative to the bounding-box diagonal with %")
+                     "Refine a mesh farther from the surface than this (Hausdorff distance: absolute, or relative to the bounding-box diagonal with %); exit with code 4 when no refinement within --max-hexes reaches it")
         ->check(distance_limit)
         ->capture_default_str();
     mesh->add_option("--max-hexes", line.mesh.max_hexes,
-                     "Stop with code 2 when gridding gives more hexes than this")
+                     "Stop with code 2 when gridding or the size asked gives more hexes than this; no refinement for --max-distance beyond it")
         ->check(CLI::Range(std::int64_t{1}, std::numeric_limits<std::int64_t>::max()))
         ->capture_default_str();
     mesh->add_option("--samples", line.mesh.n_samples, "Surface samples per side for the reported distance")

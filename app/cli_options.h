@@ -54,6 +54,8 @@ struct MeshCommand {
     bool ascii = false;        ///< every format as text, .vtu included
     bool binary = false;       ///< .msh 4.1 binary too
     int level = 2;
+    std::int64_t hexes = 0;  ///< target hex count instead of the level (0: none)
+    std::string size;        ///< target mean edge length instead of the level: "0.02" or "0.5%"
     bool no_pillow = false;
     bool no_resolution_scaling = false;
     bool recompute_radii = false;

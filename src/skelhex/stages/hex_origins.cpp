@@ -42,14 +42,15 @@ std::vector<HexOrigin> pillowed_origins(const std::vector<HexOrigin>& origin,
 std::vector<HexOrigin> refined_origins(const std::vector<HexOrigin>& origin,
                                        const RefinedMesh& refined)
 {
-    // refine_fitted splits as refine_structure does: the children of hex h are 8h .. 8h + 7.
-    const int n_levels = refined.stats.n_levels;
-    SKH_ASSERT(refined.mesh.hexes.size() == origin.size() << (3 * n_levels));
+    // Every split of refine_fitted puts the children of hex h at f^3 h .. f^3 (h + 1) - 1, so
+    // over all splits those of an input hex h are F^3 h .. F^3 (h + 1) - 1, F the factors' product.
+    const std::size_t per_hex = static_cast<std::size_t>(refined.stats.factor) * refined.stats.factor * refined.stats.factor;
+    SKH_ASSERT(refined.mesh.hexes.size() == origin.size() * per_hex);
     std::vector<HexOrigin> out;
     out.reserve(refined.mesh.hexes.size());
     for (std::size_t h = 0; h < refined.mesh.hexes.size(); ++h) {
-        HexOrigin o = origin[h >> (3 * n_levels)];
-        o.level += n_levels;
+        HexOrigin o = origin[h / per_hex];
+        o.level += refined.stats.n_levels;
         out.push_back(o);
     }
     return out;
