@@ -331,6 +331,7 @@ HexMeshFields final_fields(const PipelineResult& r, bool refined)
     std::vector<HexOrigin> origin = pillowed_origins(structure_origins(r.gridded), r.pillowed);
     if (refined) origin = refined_origins(origin, r.refined);
     return describe_hex_mesh(r.mesh(), std::move(origin));
+}
 
 double hausdorff_of(const QualityReport& report)
 {
