@@ -62,6 +62,11 @@ add_library(skelhex
   skelhex/stages/terminal_cubes.cpp
   skelhex/stages/raise_worst.cpp
   skelhex/stages/untangle.cpp
+  skelhex/stages/untangle_energy.cpp
+  skelhex/stages/untangle_objective.cpp
+  skelhex/stages/untangle_polish.cpp
+  skelhex/stages/untangle_quality.cpp
+  skelhex/stages/untangler.cpp
 )
 add_library(skelhex::skelhex ALIAS skelhex)
 target_include_directories(skelhex PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
