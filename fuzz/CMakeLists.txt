@@ -14,7 +14,12 @@ add_library(skelhex_fuzz_readers STATIC
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/input_file.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/medit_io.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/mesh_data.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/obj_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/off_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/ply_io.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/skeleton_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/stl_io.cpp
+  ${PROJECT_SOURCE_DIR}/src/skelhex/io/surface_text.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/swc_io.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/text_scanner.cpp
   ${PROJECT_SOURCE_DIR}/src/skelhex/io/tri_mesh_io.cpp

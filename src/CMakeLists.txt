@@ -13,8 +13,13 @@ add_library(skelhex
   skelhex/io/input_file.cpp
   skelhex/io/medit_io.cpp
   skelhex/io/mesh_data.cpp
+  skelhex/io/obj_io.cpp
+  skelhex/io/off_io.cpp
+  skelhex/io/ply_io.cpp
   skelhex/io/report_io.cpp
   skelhex/io/skeleton_io.cpp
+  skelhex/io/stl_io.cpp
+  skelhex/io/surface_text.cpp
   skelhex/io/swc_io.cpp
   skelhex/io/text_scanner.cpp
   skelhex/io/tri_mesh_io.cpp
