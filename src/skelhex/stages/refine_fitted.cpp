@@ -63,6 +63,8 @@ RefinedMesh refine_fitted(const HexMesh& mesh,
         input_sj.empty() ? 0 : *std::min_element(input_sj.begin(), input_sj.end());
     RefinedMesh result{mesh, boundary_points(mesh), {}, {}, {}};
     std::vector<bool> stopped_short(mesh.points.size(), false);
+    std::int64_t final_count = static_cast<std::int64_t>(mesh.hexes.size());
+    for (const int factor : factors) final_count *= static_cast<std::int64_t>(factor) * factor * factor;
     for (const int factor : factors) {
         const size_t n_old = result.mesh.points.size();
         result.mesh = split_every_hex(result.mesh, factor);
@@ -95,8 +97,7 @@ RefinedMesh refine_fitted(const HexMesh& mesh,
             stopped_short[n_old + i] = true;
         }
         ++result.stats.n_levels;
-        report_progress(options.progress, static_cast<std::int64_t>(result.mesh.hexes.size()),
-                        static_cast<std::int64_t>(mesh.hexes.size()) << (3 * levels));
+        report_progress(options.progress, static_cast<std::int64_t>(result.mesh.hexes.size()), final_count);
     }
     const std::vector<double> sj = scaled_jacobians(result.mesh);
     result.stats.n_inverted =
