@@ -293,12 +293,22 @@ TEST(HexOrigins, parts_follow_the_labels_through_pillow_and_refinement)
 
     RefinedMesh refined;
     refined.stats.n_levels = 1;
+    refined.stats.factor = 2;
     refined.mesh.hexes.resize(8 * padded.size());
     const std::vector<HexOrigin> children = refined_origins(padded, refined);
     ASSERT_EQ(children.size(), 48u);
     for (std::size_t h = 0; h < children.size(); ++h) {
         EXPECT_EQ(children[h].part, padded[h / 8].part) << h;
         EXPECT_EQ(children[h].level, padded[h / 8].level + 1) << h;
+    }
+
+    // A split by 3 and then by 2: the children of hex h are the 216 hexes from 216 h.
+    refined.stats = {.n_levels = 2, .factor = 6};
+    refined.mesh.hexes.resize(216 * padded.size());
+    const std::vector<HexOrigin> grandchildren = refined_origins(padded, refined);
+    for (std::size_t h = 0; h < grandchildren.size(); ++h) {
+        EXPECT_EQ(grandchildren[h].part, padded[h / 216].part) << h;
+        EXPECT_EQ(grandchildren[h].level, padded[h / 216].level + 2) << h;
     }
 }
 
