@@ -3,6 +3,7 @@
 #include "options.h"
 
 #include <climits>
+#include <cmath>
 #include <string>
 
 #include "skelhex/core/error.h"
@@ -41,6 +42,19 @@ int integer(const py::handle& value, const std::string& name, long long low, lon
     return number.cast<int>();
 }
 
+double positive(const py::handle& value, const std::string& name)
+{
+    const bool is_number = (py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) ||
+                            py::isinstance(value, py::module_::import("numpy").attr("number"))) &&
+                           !py::isinstance<py::bool_>(value);
+    if (!is_number) throw py::type_error(name + " must be a number, got " + type_name(value));
+    const double number = py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>();
+    if (!(number > 0) || !std::isfinite(number)) {
+        throw InputError(name + " must be a positive number, got " + py::repr(value).cast<std::string>());
+    }
+    return number;
+}
+
 [[noreturn]] void unknown(const std::string& function, const std::string& name)
 {
     throw py::type_error(function + "() got an unexpected keyword argument '" + name + "'");
@@ -54,6 +68,8 @@ MeshSettings mesh_settings(const py::kwargs& kwargs)
     for (const auto& [key, value] : kwargs) {
         const std::string name = key.cast<std::string>();
         if (name == "level") s.pipeline.level = integer(value, name, 0, 5);
+        else if (name == "hexes") s.pipeline.size.hexes = integer(value, name, 1, INT_MAX);
+        else if (name == "size") s.pipeline.size.edge_length = positive(value, name);
         else if (name == "resolution_scaling") s.pipeline.resolution_scaling = boolean(value, name);
         else if (name == "pillow") s.pipeline.use_pillow = boolean(value, name);
         else if (name == "recompute_radii") s.pipeline.skeleton.recompute_radii = boolean(value, name);

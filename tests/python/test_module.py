@@ -181,3 +181,13 @@ def test_repairs_become_warnings(tmp_path):
     np.testing.assert_array_equal(repaired[0], points)
     as_read = skelhex.read_surface(inward, repair=False)
     np.testing.assert_array_equal(as_read[1], triangles[:, [0, 2, 1]])
+
+
+def test_mesh_takes_a_hex_count_or_an_edge_length(example):
+    eight_times = skelhex.mesh(str(SURFACE), SKELETON, hexes=8 * len(example.hexes))
+    assert 0.8 * 8 * len(example.hexes) <= len(eight_times.hexes) <= 1.2 * 8 * len(example.hexes)
+    assert eight_times.quality["min_sj"] > 0
+    with pytest.raises(skelhex.InputError, match="size must be a positive number"):
+        skelhex.mesh(str(SURFACE), SKELETON, size=-1.0)
+    with pytest.raises(TypeError, match="hexes must be an int"):
+        skelhex.mesh(str(SURFACE), SKELETON, hexes="many")
