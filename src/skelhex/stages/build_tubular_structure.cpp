@@ -305,10 +305,13 @@ private:
             double w0 = 1, w1 = 1;
             if (start_quad && m > 1) w0 = std::min(1.0, (length[k] - length[1]) / blend_length);
             if (end_quad && m > 1) w1 = std::min(1.0, (length[m - 1] - length[k]) / blend_length);
-            // On an arc shorter than two blends a section takes both ends' shapes: as a convex
-            // mix, or the radial factors of two skewed end quads could add up to a section
-            // turned inside out.
-            if ((1 - w0) + (1 - w1) > 1) {
+            // On an arc shorter than two blends a section takes both ends' shapes, and the
+            // radial factors of two skewed end quads can add up to a corner on or past the axis
+            // (a section inside out): there, the two shapes are mixed convexly instead.
+            auto radial = [&](int j) {
+                return 1 + (1 - w0) * (start_shape.radial[j] - 1) + (1 - w1) * (end_shape.radial[j] - 1);
+            };
+            if (radial(0) <= 0 || radial(1) <= 0 || radial(2) <= 0 || radial(3) <= 0) {
                 const double sum = (1 - w0) + (1 - w1);
                 w0 = 1 - (1 - w0) / sum;
                 w1 = 1 - (1 - w1) / sum;
@@ -318,8 +321,7 @@ private:
             for (int j = 0; j < 4; ++j) {
                 angle[j] = j * quarter_turn + (1 - w0) * start_shape.azimuth_offset[j] +
                            (1 - w1) * end_shape.azimuth_offset[j];
-                rho[j] = options_.section_scale * r(k) *
-                         (1 + (1 - w0) * (start_shape.radial[j] - 1) + (1 - w1) * (end_shape.radial[j] - 1));
+                rho[j] = options_.section_scale * r(k) * radial(j);
                 const double in_cone = cone_fill * std::min(length[k] * start_shape.cone_slope[j],
                                                             (length[m] - length[k]) * end_shape.cone_slope[j]);
                 shrink = std::min(shrink, in_cone / rho[j]);
