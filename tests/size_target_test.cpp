@@ -11,6 +11,8 @@
 #include <sstream>
 
 #include "fixtures.h"
+#include "skelhex/io/skeleton_io.h"
+#include "skelhex/io/tri_mesh_io.h"
 #include "skelhex/mesh/hex_topology.h"
 #include "skelhex/mesh/surface_index.h"
 #include "skelhex/mesh/surface_repair.h"
@@ -121,6 +123,23 @@ TEST(SizeTarget, fewer_hexes_than_the_default_come_from_coarser_levels)
         EXPECT_LT(r.size.level, 2);
         EXPECT_TRUE(r.quality.is_valid());
     }
+}
+
+// Near the default's count, coarser sections with more layers reach the count too, but follow
+// the surface far less closely (BLOCK at 4032 hexes from 2 x 2 sections: min SJ .20, Hausdorff
+// 4.7 %): the default's sections are kept.
+TEST(SizeTarget, a_count_near_the_defaults_keeps_the_defaults_sections)
+{
+    const auto surface_path = test::shared_data("surfaces/derived/block_hexboundary.obj");
+    const auto skeleton_path = test::shared_data("skeletons/block.skel");
+    if (!surface_path || !skeleton_path) SKELHEX_SKIP_WITHOUT("../shared/data/ not found");
+    const TriMesh surface = repair_surface(read_tri_mesh(*surface_path).mesh).mesh;
+    PipelineOptions options;
+    options.size.hexes = 4032;
+    const PipelineResult r = run_pipeline(surface, read_skeleton(*skeleton_path).skeleton, options);
+    EXPECT_EQ(r.size.level, 2);
+    EXPECT_NEAR(static_cast<double>(r.mesh().hexes.size()) / options.size.hexes, 1, 0.2);
+    EXPECT_GT(r.quality.min_sj, 0.5);
 }
 
 TEST(SizeTarget, a_mean_edge_length_is_met_within_25_percent)

@@ -206,6 +206,12 @@ void mesh_from_skeleton(const TriMesh& surface,
         for (const auto& [level, factor] : {std::pair{options.level, 1}, std::pair{options.level - 1, 3},
                                             std::pair{options.level - 1, 1}, std::pair{options.level - 2, 1}}) {
             if (level < 0) continue;
+            // Coarser sections only for counts the default's gridding cannot come down to: at
+            // a count near the default's, 2 x 2 sections with more layers follow the surface
+            // far less closely (BLOCK --hexes 4032: min SJ .20, Hausdorff 4.7 %, against the
+            // default's 3776 hexes, .76 and 1.6 %).
+            if (level < options.level && options.size.hexes * ChooseSizeOptions{}.count_tolerance >= reference)
+                continue;
             GradedStructure candidate =
                 level == options.level && factor == 1 ? graded : grid(r.coarse, r.cones, level, options.resolution_scaling);
             if (factor > 1) candidate.structure = subdivide_structure(candidate.structure, factor);
