@@ -9,12 +9,9 @@ import subprocess
 import sys
 import tempfile
 
+from end_to_end import missing
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-
-
-def missing(what):
-    print(f"check_gallery: {what}")
-    sys.exit(1 if os.environ.get("CI") else 77)
 
 
 def main():

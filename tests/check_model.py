@@ -9,28 +9,15 @@ Exit 0 when every gate holds, 1 when one fails, 77 (skip) when the data or the c
 missing, but 1 then too when the environment variable CI is set: in CI nothing may fade quietly.
 """
 import json
-import os
 import pathlib
 import subprocess
 import sys
 
 import model_gates
+from end_to_end import missing, run
 
 REPOSITORY = pathlib.Path(__file__).resolve().parent.parent
 MAX_EDGE_RATIO = 50
-
-
-def missing(what):
-    if os.environ.get("CI"):
-        print(f"FAILED: {what} (required when CI is set)")
-        sys.exit(1)
-    print(f"skipped: {what}")
-    sys.exit(77)
-
-
-def run(command):
-    print("+ " + " ".join(str(part) for part in command), flush=True)
-    return subprocess.run(command).returncode
 
 
 def main():

@@ -11,23 +11,11 @@ SKELETON instead and checks the same but the distance. Exit 0 when all hold, 1 w
 missing, but 1 then too when the environment variable CI is set.
 """
 import json
-import os
 import pathlib
 import subprocess
 import sys
 
-
-def missing(what):
-    if os.environ.get("CI"):
-        print(f"FAILED: {what} (required when CI is set)")
-        sys.exit(1)
-    print(f"skipped: {what}")
-    sys.exit(77)
-
-
-def run(command):
-    print("+ " + " ".join(str(part) for part in command), flush=True)
-    return subprocess.run(command).returncode
+from end_to_end import missing, run
 
 
 def main():

@@ -10,19 +10,14 @@ them), every fifth seed meshes with --recompute-radii. The mesh must be valid (h
 Exit 77 (skip) when the checker is missing, but 1 when the environment variable CI is set.
 """
 import json
-import os
 import pathlib
-import subprocess
 import sys
+
+from end_to_end import missing, run
 
 MIN_SJ = 0.2
 MAX_MEAN_PCT = 0.3
 MAX_HAUSDORFF_PCT = 3.0
-
-
-def run(command):
-    print("+ " + " ".join(str(part) for part in command), flush=True)
-    return subprocess.run(command).returncode
 
 
 def main():
@@ -30,8 +25,7 @@ def main():
         sys.exit(__doc__)
     make_tree, skelhex, hexcheck, out_dir, seed = sys.argv[1:]
     if not pathlib.Path(hexcheck).exists():
-        print(f"{'FAILED' if os.environ.get('CI') else 'skipped'}: {hexcheck} not found")
-        sys.exit(1 if os.environ.get("CI") else 77)
+        missing(f"{hexcheck} not found")
     out = pathlib.Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     skeleton, surface = out / f"tree{seed}.skel", out / f"tree{seed}.ply"

@@ -23,15 +23,7 @@ TriMeshRead read_obj(const std::string& file, std::string_view text)
         std::string_view rest = strip_comment(line);
         std::string_view keyword = next_token(rest);
         if (keyword == "v") {
-            Vec3 p;
-            for (int k = 0; k < 3; ++k) {
-                std::string_view token = next_token(rest);
-                if (!parse_double(token, p[k])) {
-                    fail(at_line(file, number), token.empty()
-                                                    ? "vertex with fewer than 3 coordinates"
-                                                    : "bad coordinate " + quoted(token));
-                }
-            }
+            const Vec3 p = parse_point(rest, file, number);
             builder.add_point(p, number);
         } else if (keyword == "f") {
             corners.clear();

@@ -96,15 +96,7 @@ TriMeshRead read_ascii_stl(const std::string& file, std::string_view text)
             in_loop = true;
             corners.clear();
         } else if (keyword == "vertex" && in_loop) {
-            Vec3 p;
-            for (int k = 0; k < 3; ++k) {
-                std::string_view token = next_token(rest);
-                if (!parse_double(token, p[k])) {
-                    fail(at_line(file, number), token.empty()
-                                                    ? "vertex with fewer than 3 coordinates"
-                                                    : "bad coordinate " + quoted(token));
-                }
-            }
+            const Vec3 p = parse_point(rest, file, number);
             corners.push_back(welder.add(p, number));
         } else if (keyword == "endloop" && in_loop) {
             in_loop = false;

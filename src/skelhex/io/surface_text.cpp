@@ -107,4 +107,16 @@ void append_number(std::string& out, long long v)
     out.append(buffer, ptr);
 }
 
+Vec3 parse_point(std::string_view& rest, const std::string& file, int line)
+{
+    Vec3 p;
+    for (int k = 0; k < 3; ++k) {
+        const std::string_view token = next_token(rest);
+        if (!parse_double(token, p[k])) {
+            fail(at_line(file, line), token.empty() ? "vertex with fewer than 3 coordinates" : "bad coordinate " + quoted(token));
+        }
+    }
+    return p;
+}
+
 }  // namespace skelhex::surface_io

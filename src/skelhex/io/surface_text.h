@@ -9,6 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include "skelhex/core/types.h"
+
 /// The line reader, tokenizer and number formatting shared by the surface formats.
 namespace skelhex::surface_io {
 
@@ -61,6 +63,10 @@ bool parse_integer(std::string_view token, long long& value);
 std::string number_text(double v);
 
 long long parse_count(const std::string& where, std::string_view token, const char* what);
+
+/// The next three tokens of `rest` as a point; fails at line `line` of `file` on a missing or
+/// bad coordinate.
+Vec3 parse_point(std::string_view& rest, const std::string& file, int line);
 
 void append_number(std::string& out, double v);
 
