@@ -45,6 +45,7 @@ add_library(skelhex
   skelhex/quality/hex_quality.cpp
   skelhex/quality/quality_report.cpp
   skelhex/stages/boundary_coverage.cpp
+  skelhex/stages/branch_levels.cpp
   skelhex/stages/build_junction_block.cpp
   skelhex/stages/build_tubular_structure.cpp
   skelhex/stages/choose_size.cpp

@@ -7,6 +7,7 @@ add_executable(skelhex_tests
   detect_cones_test.cpp
   extract_skeleton_test.cpp
   fixtures.cpp
+  branch_levels_test.cpp
   grade_structure_test.cpp
   hex_mesh_fields_test.cpp
   hex_mesh_io_test.cpp

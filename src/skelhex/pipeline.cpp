@@ -14,6 +14,7 @@
 #include "skelhex/mesh/surface_index.h"
 #include "skelhex/quality/describe_hex_mesh.h"
 #include "skelhex/quality/hex_quality.h"
+#include "skelhex/stages/branch_levels.h"
 #include "skelhex/stages/hex_origins.h"
 #include "skelhex/stages/refine_fitted.h"
 #include "skelhex/stages/refine_structure.h"
@@ -163,6 +164,36 @@ GradedStructure grid(const TubularStructure& coarse, const std::vector<Cone>& co
     return {refine_structure(coarse, std::max(0, level - coarse.level)), {}, {}};
 }
 
+/// With an edge length asked, each branch gridded at its own level (choose_branch_size), the
+/// fitted mesh refined by the factor chosen with it; nothing when grade_structure does not
+/// make the levels asked (a junction the levels did not see), or the structure is not coarse.
+std::optional<std::pair<GradedStructure, SizeChoice>> grid_by_branches(const TubularStructure& coarse,
+                                                                       const GradedStructure& plain,
+                                                                       const PipelineOptions& options)
+{
+    if (!(options.size.edge_length > 0) || !options.resolution_scaling || coarse.level != 0) return std::nullopt;
+    BranchSizeOptions sizing;
+    sizing.reference_fitted_hexes = static_cast<double>(plain.structure.mesh.hexes.size());
+    const BranchSize branch = choose_branch_size(coarse, options.size.edge_length, sizing);
+    GradedStructure graded = grade_structure(coarse, branch.levels.cones, branch.levels.max_level);
+    if (graded.coarse_levels != branch.levels.levels) return std::nullopt;
+    const ArcLayers layers = find_arc_layers(graded.structure);
+    const SplitCounts counts = split_counts(layers, std::vector<int>(layers.layers.size(), 1));
+    SizeChoice choice;
+    choice.target_hexes = options.size.hexes;
+    choice.level = branch.levels.max_level;
+    choice.refinement = branch.refinement;
+    choice.layer_splits.assign(layers.layers.size(), 1);
+    choice.n_layers = static_cast<int>(layers.layers.size());
+    choice.fitted_hexes = counts.n_hexes + (options.use_pillow ? counts.n_boundary_quads : 0);
+    const std::int64_t cube = static_cast<std::int64_t>(branch.refinement) * branch.refinement * branch.refinement;
+    choice.predicted_hexes = choice.fitted_hexes * cube;
+    choice.cost = branch.cost;
+    choice.branch_levels = true;
+    choice.min_branch_level = *std::min_element(branch.levels.levels.begin(), branch.levels.levels.end());
+    return std::pair{std::move(graded), std::move(choice)};
+}
+
 int n_inverted(const HexMesh& mesh)
 {
     const std::vector<double> sj = scaled_jacobians(mesh);
@@ -196,7 +227,12 @@ void mesh_from_skeleton(const TriMesh& surface,
         r.cones = detect_cones(r.coarse, r.prepared.skeleton, options.cones);
     GradedStructure graded = grid(r.coarse, r.cones, options.level, options.resolution_scaling);
     auto n_hexes = static_cast<std::int64_t>(graded.structure.mesh.hexes.size());
-    if (options.size.hexes > 0) {
+    auto by_branches = options.size.hexes > 0 ? grid_by_branches(r.coarse, graded, options) : std::nullopt;
+    if (by_branches) {
+        graded = std::move(by_branches->first);
+        r.size = std::move(by_branches->second);
+        n_hexes = std::max(static_cast<std::int64_t>(graded.structure.mesh.hexes.size()), r.size.predicted_hexes);
+    } else if (options.size.hexes > 0) {
         // Sections of 4 cells (level 2), of 6 (level 1, every hex split 3 x 3 x 3), or for fewer
         // hexes than the default's, of 2 and 1 (levels 1 and 0), each with its layers split and a
         // refinement; the one whose count and cells come nearer wins.
@@ -242,6 +278,11 @@ void mesh_from_skeleton(const TriMesh& surface,
                gs.n_cones_finer, " finer, ", gs.n_cones_dropped, " dropped"));
     if (options.size.hexes > 0) {
         const SizeChoice& sc = r.size;
+        if (sc.branch_levels)
+            report(clock, "size",
+                   cat("levels ", sc.min_branch_level, " to ", sc.level, " by branch, ", sc.fitted_hexes,
+                       " hexes fitted, refined by ", sc.refinement, ": ", sc.predicted_hexes, " hexes"));
+        else
         report(clock, "size",
                cat("level ", sc.level, ", hexes split ", sc.section_factor, " per direction, ",
                    sc.n_layers_split, " of ", sc.n_layers, " layers split along the arcs (up to ",
@@ -425,6 +466,57 @@ void reach_max_distance(const HexMesh& fitted,
     }
 }
 
+/// The mesh fitted at the default's gridding, for a size target's check.
+PipelineResult default_fit(const TriMesh& surface, const SurfaceIndex& index, const PipelineOptions& fitting,
+                           const PipelineResult& r)
+{
+    PipelineOptions plain_options = fitting;
+    plain_options.size = {};
+    PipelineResult plain;
+    plain.input_skeleton = r.input_skeleton;
+    plain.skeleton_was_extracted = r.skeleton_was_extracted;
+    plain.skeleton_smoothing_rounds = r.skeleton_smoothing_rounds;
+    mesh_from_skeleton(surface, index, plain_options, plain, nullptr);
+    return plain;
+}
+
+/// Whether `sized` is worse than the default's fit `plain`: min SJ below 0.9 of it, more
+/// inverted hexes, or farther from the surface than distance_factor times it; said on the clock.
+bool worse_than_default(const PipelineResult& sized, const PipelineResult& plain, double distance_factor,
+                        const std::string& what, const TriMesh& surface, const SurfaceIndex& index,
+                        StageClock& clock)
+{
+    const double sized_min = sized.optimized.stats.min_sj_after, plain_min = plain.optimized.stats.min_sj_after;
+    const double sized_distance = boundary_distance(sized.optimized.mesh, surface, index);
+    const double plain_distance = boundary_distance(plain.optimized.mesh, surface, index);
+    const bool worse = sized_min < 0.9 * plain_min || n_inverted(sized.optimized.mesh) > n_inverted(plain.optimized.mesh) ||
+                       sized_distance > distance_factor * plain_distance;
+    clock.done("size check", cat(what, ": min SJ ", sized_min, ", ", 100 * sized_distance, " % off; at the default: ",
+                                 plain_min, ", ", 100 * plain_distance, " %", worse ? ": the default's kept" : ""));
+    return worse;
+}
+
+/// r made from the default's fit `plain` instead, refined by the factor nearest the count
+/// asked, which it then misses.
+void adopt_default_fit(PipelineResult plain, PipelineResult& r)
+{
+    SizeChoice choice = r.size;
+    const auto fitted = static_cast<std::int64_t>(plain.optimized.mesh.hexes.size());
+    choice.refinement = std::max(1, static_cast<int>(std::lround(std::cbrt(choice.target_hexes / static_cast<double>(fitted)))));
+    choice.level = plain.gridded.level;
+    choice.section_factor = 1;
+    choice.layer_splits.clear();
+    choice.n_layers_split = 0;
+    choice.max_layer_splits = 1;
+    choice.fitted_hexes = fitted;
+    choice.predicted_hexes = fitted * choice.refinement * choice.refinement * choice.refinement;
+    choice.fell_back = true;
+    choice.branch_levels = false;
+    plain.stages = std::move(r.stages);
+    r = std::move(plain);
+    r.size = std::move(choice);
+}
+
 /// A fit at a gridding finer along the arcs or across than the default's projects more rays
 /// across small features and can fold quads that the untangler frees only by releasing the
 /// boundary (ARMADILLO at 1.8 times the default count: min SJ .07, Hausdorff 9 %). So that mesh
@@ -436,36 +528,24 @@ void fall_back_to_default_fit(const TriMesh& surface,
                               PipelineResult& r,
                               StageClock& clock)
 {
-    PipelineOptions plain_options = fitting;
-    plain_options.size = {};
-    PipelineResult plain;
-    plain.input_skeleton = r.input_skeleton;
-    plain.skeleton_was_extracted = r.skeleton_was_extracted;
-    plain.skeleton_smoothing_rounds = r.skeleton_smoothing_rounds;
-    mesh_from_skeleton(surface, index, plain_options, plain, nullptr);
-    const double sized_min = r.optimized.stats.min_sj_after, plain_min = plain.optimized.stats.min_sj_after;
-    const double sized_distance = boundary_distance(r.optimized.mesh, surface, index);
-    const double plain_distance = boundary_distance(plain.optimized.mesh, surface, index);
-    const bool worse = sized_min < 0.9 * plain_min || n_inverted(r.optimized.mesh) > n_inverted(plain.optimized.mesh) ||
-                       sized_distance > 1.1 * plain_distance;
-    clock.done("size check", cat("fitted at the size chosen: min SJ ", sized_min, ", ", 100 * sized_distance,
-                                 " % off; at the default: ", plain_min, ", ", 100 * plain_distance, " %",
-                                 worse ? ": the default's kept" : ""));
-    if (!worse) return;
-    SizeChoice choice = r.size;
-    const auto fitted = static_cast<std::int64_t>(plain.optimized.mesh.hexes.size());
-    choice.refinement = std::max(1, static_cast<int>(std::lround(std::cbrt(choice.target_hexes / static_cast<double>(fitted)))));
-    choice.level = fitting.level;
-    choice.section_factor = 1;
-    choice.layer_splits.clear();
-    choice.n_layers_split = 0;
-    choice.max_layer_splits = 1;
-    choice.fitted_hexes = fitted;
-    choice.predicted_hexes = fitted * choice.refinement * choice.refinement * choice.refinement;
-    choice.fell_back = true;
-    plain.stages = std::move(r.stages);
-    r = std::move(plain);
-    r.size = std::move(choice);
+    PipelineResult plain = default_fit(surface, index, fitting, r);
+    if (worse_than_default(r, plain, 1.1, "fitted at the size chosen", surface, index, clock))
+        adopt_default_fit(std::move(plain), r);
+}
+
+/// Branch levels fit thin branches on coarser sections than the default's, which the
+/// refinement then brings back onto the surface: so the refined mesh is what is compared with
+/// the default's fit (no worse in minimum SJ by more than 10 %, nor farther), and when it is
+/// worse the default's fit is refined instead. Returns the fitted mesh kept.
+HexMesh check_branch_levels(const TriMesh& surface, const SurfaceIndex& index, const PipelineOptions& fitting,
+                            const PipelineOptions& options, HexMesh fitted, PipelineResult& r, StageClock& clock)
+{
+    PipelineResult plain = default_fit(surface, index, fitting, r);
+    if (!worse_than_default(r, plain, 1.0, "by branch, refined", surface, index, clock)) return fitted;
+    fitted = plain.optimized.mesh;
+    adopt_default_fit(std::move(plain), r);
+    if (r.size.refinement > 1) refine_and_mend(fitted, r.size.refinement, surface, index, options, r, &clock);
+    return fitted;
 }
 
 }  // namespace
@@ -517,13 +597,16 @@ PipelineResult run_pipeline(const TriMesh& surface,
     if (r.skeleton_was_extracted)
         retry_with_smoothed_paths(surface, index, fitting, cleaned, r, clock);
     // A fit finer than the default's is checked against it (coarser ones are asked to be worse).
-    if (options.size.is_set() && (r.size.section_factor != 1 || (r.size.level == fitting.level && r.size.n_layers_split > 0)))
+    const bool by_branches = options.size.is_set() && r.size.branch_levels;
+    if (options.size.is_set() && !by_branches &&
+        (r.size.section_factor != 1 || (r.size.level == fitting.level && r.size.n_layers_split > 0)))
         fall_back_to_default_fit(surface, index, fitting, r, clock);
     // Levels above the fitted one, or a size target, refine the fitted mesh.
     const int factor = options.size.is_set() ? r.size.refinement
                                              : 1 << std::max(0, options.level - fitting.level);
-    const HexMesh fitted = r.optimized.mesh;
+    HexMesh fitted = r.optimized.mesh;
     if (factor > 1) refine_and_mend(fitted, factor, surface, index, options, r, &clock);
+    if (by_branches) fitted = check_branch_levels(surface, index, fitting, options, std::move(fitted), r, clock);
     r.quality = evaluate_quality(r.optimized.mesh, surface, index, options.report_distance);
     clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));
     reach_max_distance(fitted, surface, index, options, r, clock);

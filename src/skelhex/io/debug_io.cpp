@@ -83,6 +83,8 @@ std::string pipeline_stats_json(const PipelineResult& r)
                  {"max_layer_splits", r.size.max_layer_splits},
                  {"fitted_hexes", r.size.fitted_hexes},
                  {"fell_back_to_default_fit", r.size.fell_back},
+                 {"branch_levels", r.size.branch_levels},
+                 {"levels", {r.size.branch_levels ? r.size.min_branch_level : r.size.level, r.size.level}},
                  {"predicted_hexes", r.size.predicted_hexes},
                  {"refinement_splits", r.refined.stats.n_levels},
                  {"hexes", r.mesh().hexes.size()}};

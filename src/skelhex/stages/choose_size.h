@@ -59,6 +59,10 @@ struct SizeChoice {
     /// (min SJ below 0.9 of it, more inverted hexes, or over 10 % farther from the surface), so
     /// the default's fitted mesh was refined instead, by the factor nearest the count.
     bool fell_back = false;
+    /// Set by the pipeline: each branch gridded at its own level (choose_branch_size), from
+    /// min_branch_level to `level`, and no layer split.
+    bool branch_levels = false;
+    int min_branch_level = 0;
 };
 
 SizeChoice choose_size(const ArcLayers& layers,
