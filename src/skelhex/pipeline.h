@@ -41,7 +41,9 @@ struct PipelineOptions {
     /// A size instead of `level`: a hex count, or a mean edge length (the count that fills the
     /// surface's volume with cubes of that edge); 0 for none. The structure is gridded at
     /// fitted_level, its layers along the arcs split so that the cells stay near cubic, and
-    /// the fitted mesh refined by the integer factor that reaches the count (choose_size).
+    /// the fitted mesh refined by the integer factor that reaches the count (choose_size). With an
+    /// edge length (and resolution scaling), each branch is gridded at its own level instead and
+    /// the refinement chosen with it (choose_branch_size).
     struct SizeTarget {
         double hexes = 0;
         double edge_length = 0;
