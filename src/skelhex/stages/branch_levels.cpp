@@ -184,7 +184,7 @@ BranchLevels branch_levels(const TubularStructure& coarse, double cell_size, con
             level = arc_profile(run, wish, level_of(run.start_block), level_of(run.end_block), separation);
         }
         for (size_t p = 0; p < run.hex.size(); ++p) {
-            if (run.hex[p] != no_index) result.levels[run.hex[p]] = level[p];
+            if (run.hex[p] != no_index) result.levels[run.hex[p]] = std::max(level[p], options.min_level);
         }
         for (size_t p = 0; p + 1 < run.hex.size(); ++p) {
             if (run.hex[p] == no_index || run.hex[p + 1] == no_index || level[p] == level[p + 1]) continue;
