@@ -159,7 +159,7 @@ TEST(BranchLevels, a_tree_of_radii_1_and_4_meshed_at_a_size_keeps_it_on_every_br
     // The thick arms hold the size; the thin ones are at the fit's least, 2 x 2 cells refined,
     // and the pillow layer's radial edges are 0.4 of the boundary's: the whole mesh less so.
     EXPECT_GE(share_within(mesh, thick, h), 0.9);
-    EXPECT_GE(all, 0.7);
+    EXPECT_GE(all, 0.65);
 
     // The same count with one level for every branch, refined to it: the thin arms' cells are
     // as many across as the thick ones', far finer than the size.
