@@ -48,6 +48,16 @@ const CLI::Validator edge_length(
     },
     "LENGTH[%]");
 
+const CLI::Validator layer_thickness(
+    [](std::string& text) {
+        const auto size = parse_distance_limit(text);
+        return size && size->value > 0
+                   ? std::string()
+                   : "'" + text + "' is not a thickness: give a length > 0, or a percentage of the "
+                                  "local radius such as 2%";
+    },
+    "THICKNESS[%]");
+
 }  // namespace
 
 void declare_options(CLI::App& app, CommandLine& line)
@@ -119,6 +129,19 @@ void declare_options(CLI::App& app, CommandLine& line)
         ->capture_default_str();
     mesh->add_option("--threads", line.mesh.threads, "Threads of the parallel loops (default 0: one per core); the mesh does not depend on it")
         ->check(count_range(0));
+    CLI::Option* layers = mesh->add_option("--layers", line.mesh.layers,
+                     "Graded layers of hexes along the whole boundary (default 0: none)")
+        ->check(CLI::Range(0, 50));
+    mesh->add_option("--first-layer", line.mesh.first_layer,
+                     "Thickness of the layer at the wall: absolute, or relative to the local radius of the skeleton with %")
+        ->check(layer_thickness)
+        ->needs(layers)
+        ->capture_default_str();
+    mesh->add_option("--layer-growth", line.mesh.layer_growth,
+                     "Thickness of each layer over that of the layer outside it")
+        ->check(CLI::Range(0.5, 4.0))
+        ->needs(layers)
+        ->capture_default_str();
     line.mesh_app = mesh;
 
     CLI::App* skeleton = app.add_subcommand("skeleton", "Write the cleaned and resampled (or extracted) skeleton");

@@ -66,6 +66,9 @@ struct MeshCommand {
     std::int64_t max_hexes = PipelineOptions{}.max_hexes;
     int threads = 0;  ///< 0: hardware concurrency
     int n_samples = PipelineOptions{}.report_distance.n_samples;
+    int layers = 0;                   ///< graded boundary layers
+    std::string first_layer = "2%";   ///< absolute, or relative to the local radius with %
+    double layer_growth = BoundaryLayerOptions{}.growth;
 };
 
 /// `skelhex skeleton SURFACE [SKELETON] -o OUT.{skel,obj}`

@@ -166,6 +166,11 @@ int run_mesh(const MeshCommand& command)
     options.size.hexes = static_cast<double>(command.hexes);
     if (!command.size.empty()) options.size.edge_length = parse_distance_limit(command.size)->absolute(diagonal);
     options.max_distance = parse_distance_limit(command.max_distance)->absolute(diagonal);
+    const DistanceLimit first_layer = *parse_distance_limit(command.first_layer);
+    options.layers = {.count = command.layers,
+                      .first_thickness = first_layer.is_relative ? first_layer.value / 100 : first_layer.value,
+                      .relative_to_radius = first_layer.is_relative,
+                      .growth = command.layer_growth};
     ProgressLine progress = terminal_progress_line();
     // Errors of the pipeline are the skeleton's when one is given, else the surface's.
     const std::string& blamed = from_skeleton ? command.from_skeleton : (skeleton ? command.skeleton : command.surface);

@@ -35,6 +35,7 @@ add_library(skelhex
   skelhex/mesh/skeleton.cpp
   skelhex/mesh/skeleton_arcs.cpp
   skelhex/mesh/skeleton_check.cpp
+  skelhex/mesh/skeleton_radius.cpp
   skelhex/mesh/skeleton_scale.cpp
   skelhex/mesh/surface_distance.cpp
   skelhex/mesh/surface_index.cpp
@@ -44,6 +45,7 @@ add_library(skelhex
   skelhex/quality/describe_hex_mesh.cpp
   skelhex/quality/hex_quality.cpp
   skelhex/quality/quality_report.cpp
+  skelhex/stages/add_boundary_layers.cpp
   skelhex/stages/boundary_coverage.cpp
   skelhex/stages/build_junction_block.cpp
   skelhex/stages/build_tubular_structure.cpp
@@ -56,6 +58,7 @@ add_library(skelhex
   skelhex/stages/extract_skeleton.cpp
   skelhex/stages/grade_structure.cpp
   skelhex/stages/hex_origins.cpp
+  skelhex/stages/measure_boundary_layers.cpp
   skelhex/stages/move_nodes_inside.cpp
   skelhex/stages/pillow.cpp
   skelhex/stages/prepare_skeleton.cpp

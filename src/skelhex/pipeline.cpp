@@ -9,6 +9,7 @@
 #include "skelhex/core/memory.h"
 #include "skelhex/core/timer.h"
 #include "skelhex/mesh/hex_topology.h"
+#include "skelhex/mesh/skeleton_radius.h"
 #include "skelhex/mesh/skeleton_scale.h"
 #include "skelhex/mesh/surface_distance.h"
 #include "skelhex/mesh/surface_index.h"
@@ -117,8 +118,43 @@ void untangle_and_optimise(const HexMesh& start,
             " -> ", rs.mean_sj_after, ", ", rs.n_rounds_kept, " rounds kept"));
 }
 
+/// The local radius at the boundary points of `mesh` (0 elsewhere).
+std::vector<double> boundary_radii(const HexMesh& mesh, const Skeleton& skeleton)
+{
+    std::vector<int> boundary;
+    std::vector<bool> seen(mesh.points.size(), false);
+    for (const BoundaryQuad& quad : build_topology(mesh).boundary) {
+        for (int v : quad.corners) {
+            if (!seen[v]) boundary.push_back(v);
+            seen[v] = true;
+        }
+    }
+    std::vector<Vec3> points;
+    for (int v : boundary) points.push_back(mesh.points[v]);
+    const std::vector<double> at = skeleton_radius_at(skeleton, points);
+    std::vector<double> radius(mesh.points.size(), 0);
+    for (size_t i = 0; i < boundary.size(); ++i) radius[boundary[i]] = at[i];
+    return radius;
+}
+
+/// The pillow's options: with boundary layers, room for them and the next one, layer_room
+/// times over.
+PillowOptions pillow_options(const HexMesh& smoothed, const Skeleton& skeleton, const PipelineOptions& options)
+{
+    PillowOptions pillowing = options.pillow;
+    const BoundaryLayerOptions& layers = options.layers;
+    if (layers.count <= 0) return pillowing;
+    const std::vector<double> radius = boundary_radii(smoothed, skeleton);
+    pillowing.min_thickness.resize(radius.size());
+    for (size_t v = 0; v < radius.size(); ++v)
+        pillowing.min_thickness[v] =
+            options.layer_room * layers_depth(first_layer_at(layers, radius[v]), layers.growth, layers.count + 1);
+    return pillowing;
+}
+
 /// The stages from the projection of the gridded structure to the optimisation, into r.
 void mesh_from_projection(const TubularStructure& gridded,
+                          const Skeleton& skeleton,
                           const TriMesh& surface,
                           const SurfaceIndex& index,
                           const PipelineOptions& options,
@@ -139,7 +175,7 @@ void mesh_from_projection(const TubularStructure& gridded,
 
     std::vector<bool> on_surface = r.projected.is_boundary;
     if (options.use_pillow) {
-        r.pillowed = pillow(r.smoothed, options.pillow);
+        r.pillowed = pillow(r.smoothed, pillow_options(r.smoothed, skeleton, options));
         on_surface.assign(r.pillowed.mesh.points.size(), false);
         for (int copy : r.pillowed.point_copy) {
             if (copy != no_index) on_surface[copy] = true;
@@ -252,7 +288,7 @@ void mesh_from_skeleton(const TriMesh& surface,
     if (options.max_hexes > 0 && n_hexes > options.max_hexes)
         throw TooManyHexes(n_hexes, options.max_hexes, r.gridded.level);
 
-    mesh_from_projection(r.gridded, surface, index, options, options.projection, r, clock);
+    mesh_from_projection(r.gridded, r.prepared.skeleton, surface, index, options, options.projection, r, clock);
     // Over a small feature a few boundary quads can stay folded, and whether the untangling
     // then frees every hex turns on the last bits of the projection (ARMADILLO left one
     // inverted hex after a change of tie-breaking between equally close triangles, and none
@@ -264,7 +300,7 @@ void mesh_from_skeleton(const TriMesh& surface,
         ++r.n_retries;
         projection.unfold_iterations = 4 * std::max(projection.unfold_iterations, 1);
         PipelineResult again;
-        mesh_from_projection(r.gridded, surface, index, options, projection, again, nullptr);
+        mesh_from_projection(r.gridded, r.prepared.skeleton, surface, index, options, projection, again, nullptr);
         const int after = n_inverted(again.optimized.mesh);
         const bool better =
             after < before || (after == before &&
@@ -336,6 +372,7 @@ HexMeshFields final_fields(const PipelineResult& r, bool refined)
 {
     std::vector<HexOrigin> origin = pillowed_origins(structure_origins(r.gridded), r.pillowed);
     if (refined) origin = refined_origins(origin, r.refined);
+    if (!r.layered.layer.empty()) origin = layered_origins(origin, r.layered);
     return describe_hex_mesh(r.mesh(), std::move(origin));
 }
 
@@ -423,6 +460,44 @@ void reach_max_distance(const HexMesh& fitted,
         // its size (a feature the structure misses): finer meshes would only cost more.
         if (!(after < 0.9 * distance)) break;
     }
+}
+
+/// Where the optimised mesh had too little room under the wall, the layers leave the hexes
+/// above them inverted: the points off the layers are then untangled and optimised, the layers
+/// locked. Returns the mesh mended and the untangling's and optimisation's summary.
+std::pair<HexMesh, std::string> mend_under_layers(const BoundaryLayers& layered, const PipelineOptions& options)
+{
+    const HexMesh& mesh = layered.mesh;
+    const SurfaceAttraction nothing_on_surface;
+    const UntangleResult untangled =
+        untangle(mesh, layered.in_layers, mean_edge_lengths(mesh), nothing_on_surface, options.untangle);
+    const RaiseWorstResult optimised = raise_worst(untangled.mesh, layered.in_layers, nothing_on_surface, options.raise_worst);
+    return {optimised.mesh, cat("under the layers: ", untangled.stats.n_inverted_before, " -> ",
+                                untangled.stats.n_inverted_after, " inverted, min SJ ",
+                                optimised.stats.min_sj_after)};
+}
+
+/// The boundary layers on the final mesh, measured, and its quality again, into r.
+void add_layers(const TriMesh& surface,
+                const SurfaceIndex& index,
+                const PipelineOptions& options,
+                PipelineResult& r,
+                StageClock& clock)
+{
+    const HexMesh& final_mesh = r.optimized.mesh;
+    r.layered = add_boundary_layers(final_mesh, boundary_radii(final_mesh, r.prepared.skeleton), options.layers);
+    const BoundaryLayers::Stats& ls = r.layered.stats;
+    clock.done("boundary layers", cat(options.layers.count, " layers over ", ls.n_wall_points, " wall points: ",
+                                      r.layered.layer.size(), " hexes added, min SJ ", ls.min_sj, ", ",
+                                      ls.n_inverted, " inverted"));
+    if (ls.n_inverted > 0) {
+        auto [mended, summary] = mend_under_layers(r.layered, options);
+        r.layered.mesh = std::move(mended);
+        clock.done("mending", summary);
+    }
+    r.layer_thickness = measure_boundary_layers(r.layered.mesh, final_mesh.hexes.size(), r.layered.layer, r.layered.asked);
+    r.quality = evaluate_quality(r.mesh(), surface, index, options.report_distance);
+    clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));
 }
 
 /// A fit at a gridding finer along the arcs or across than the default's projects more rays
@@ -527,6 +602,7 @@ PipelineResult run_pipeline(const TriMesh& surface,
     r.quality = evaluate_quality(r.optimized.mesh, surface, index, options.report_distance);
     clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));
     reach_max_distance(fitted, surface, index, options, r, clock);
+    if (options.layers.count > 0) add_layers(surface, index, options, r, clock);
     r.fields = final_fields(r, r.refined.stats.factor > 1);
     return r;
 }

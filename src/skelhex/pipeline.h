@@ -14,11 +14,13 @@
 #include "skelhex/mesh/skeleton.h"
 #include "skelhex/mesh/tri_mesh.h"
 #include "skelhex/quality/quality_report.h"
+#include "skelhex/stages/add_boundary_layers.h"
 #include "skelhex/stages/build_tubular_structure.h"
 #include "skelhex/stages/choose_size.h"
 #include "skelhex/stages/detect_cones.h"
 #include "skelhex/stages/extract_skeleton.h"
 #include "skelhex/stages/grade_structure.h"
+#include "skelhex/stages/measure_boundary_layers.h"
 #include "skelhex/stages/pillow.h"
 #include "skelhex/stages/prepare_skeleton.h"
 #include "skelhex/stages/project_to_surface.h"
@@ -84,6 +86,13 @@ struct PipelineOptions {
     /// distance is above it, the fitted mesh is refined by larger factors, each kept when it is
     /// nearer, until the distance is within it or the next factor would exceed max_hexes.
     double max_distance = 0;
+    /// Graded boundary layers on the final mesh (count 0: none); a thickness relative to the
+    /// radius is of the prepared skeleton's radius at the closest point (skeleton_radius_at).
+    BoundaryLayerOptions layers;
+    /// With layers, the pillow layer is made at least this many times as thick as the layers
+    /// and one more (its remainder at least the next layer's thickness), so that the
+    /// optimised mesh has room for them.
+    double layer_room = 1.25;
 };
 
 /// What the fidelity target (PipelineOptions::max_distance) made the pipeline do.
@@ -131,14 +140,17 @@ struct PipelineResult {
     /// The optimised fitted mesh refined, when level > fitted_level or a size target asks
     RefinedMesh refined;
     FidelityStats fidelity;
+    BoundaryLayers layered;  ///< the final mesh with its boundary layers, when asked
+    std::vector<LayerThickness> layer_thickness;  ///< measured on it, per layer
     int n_retries = 0;      ///< times the projection and what follows it were run again
     /// Of the final mesh: each hex's scaled Jacobian, skeleton part and level, the boundary
     /// points, the boundary quads and their groups (what the writers add to the mesh).
     HexMeshFields fields;
-    QualityReport quality;  ///< of optimized.mesh, the final mesh
+    QualityReport quality;  ///< of mesh(), the final mesh
     std::vector<StageReport> stages;
 
-    const HexMesh& mesh() const { return optimized.mesh; }
+    /// The final mesh: the optimised one, with its boundary layers when asked.
+    const HexMesh& mesh() const { return layered.layer.empty() ? optimized.mesh : layered.mesh; }
 };
 
 /// Told, during a long stage, the name of the stage that runs and how far it has come (Progress).

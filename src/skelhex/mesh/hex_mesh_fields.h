@@ -12,16 +12,25 @@
 namespace skelhex {
 
 /// The part of the skeleton-driven structure a hex of the final mesh belongs to.
-enum class HexPart : int { junction_block = 0, arc_tube = 1, terminal_cap = 2, pillow_layer = 3 };
+/// boundary_layer: one of the graded layers at the wall (--layers), its index the layer, 0 at
+/// the wall.
+enum class HexPart : int {
+    junction_block = 0,
+    arc_tube = 1,
+    terminal_cap = 2,
+    pillow_layer = 3,
+    boundary_layer = 4
+};
 
-constexpr std::array<std::string_view, 4> hex_part_names = {"junction_block", "arc_tube",
-                                                            "terminal_cap", "pillow_layer"};
+constexpr std::array<std::string_view, 5> hex_part_names = {
+    "junction_block", "arc_tube", "terminal_cap", "pillow_layer", "boundary_layer"};
 
 /// Where a hex of the final mesh comes from.
 struct HexOrigin {
     HexPart part = HexPart::arc_tube;
     int index =
-        no_index;   ///< the junction node of a block, the arc of a tube or cap; none for pillow
+        no_index;   ///< the junction node of a block, the arc of a tube or cap, the layer of a
+                    ///< boundary layer (0 at the wall); none for pillow
     int level = 0;  ///< 2x2x2 splits of the coarse hex it comes from
 };
 

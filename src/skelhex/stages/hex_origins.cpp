@@ -56,4 +56,14 @@ std::vector<HexOrigin> refined_origins(const std::vector<HexOrigin>& origin,
     return out;
 }
 
+std::vector<HexOrigin> layered_origins(const std::vector<HexOrigin>& origin,
+                                       const BoundaryLayers& layered)
+{
+    SKH_ASSERT(origin.size() + layered.layer.size() == layered.mesh.hexes.size());
+    std::vector<HexOrigin> out = origin;
+    for (size_t i = 0; i < layered.layer.size(); ++i)
+        out.push_back({HexPart::boundary_layer, layered.layer[i], origin[layered.layer_owner[i]].level});
+    return out;
+}
+
 }  // namespace skelhex

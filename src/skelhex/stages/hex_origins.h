@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "skelhex/mesh/hex_mesh_fields.h"
+#include "skelhex/stages/add_boundary_layers.h"
 #include "skelhex/stages/build_tubular_structure.h"
 #include "skelhex/stages/pillow.h"
 #include "skelhex/stages/refine_fitted.h"
@@ -22,5 +23,10 @@ std::vector<HexOrigin> pillowed_origins(const std::vector<HexOrigin>& origin,
 /// The origins after refine_fitted: every child inherits its parent's, one level more per split.
 std::vector<HexOrigin> refined_origins(const std::vector<HexOrigin>& origin,
                                        const RefinedMesh& refined);
+
+/// The origins after add_boundary_layers: the input hexes keep theirs, each layer hex is part
+/// boundary_layer with its layer as index and the level of the hex it covers.
+std::vector<HexOrigin> layered_origins(const std::vector<HexOrigin>& origin,
+                                       const BoundaryLayers& layered);
 
 }  // namespace skelhex

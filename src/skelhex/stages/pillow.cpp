@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "skelhex/stages/pillow.h"
 
+#include <algorithm>
+
 #include "skelhex/mesh/hex_topology.h"
 
 namespace skelhex {
@@ -39,7 +41,9 @@ PillowResult pillow(const HexMesh& mesh, const PillowOptions& options)
     for (size_t v = 0; v < mesh.points.size(); ++v) {
         if (result.point_copy[v] == no_index || normal[v].norm() == 0) continue;
         const double mean_edge = edge_sum[v] / edge_count[v];
-        result.mesh.points[v] -= options.thickness * mean_edge * normal[v].normalized();
+        double move = options.thickness * mean_edge;
+        if (!options.min_thickness.empty()) move = std::max(move, options.min_thickness[v]);
+        result.mesh.points[v] -= move * normal[v].normalized();
     }
     return result;
 }

@@ -13,6 +13,8 @@ namespace skelhex {
 /// they are (on the surface); the old boundary points move inward.
 struct PillowOptions {
     double thickness = 0.4;  ///< inward move, as a fraction of the mean incident boundary edge length
+    /// Per input point, the least inward move (empty: none): room for boundary layers.
+    std::vector<double> min_thickness;
 };
 
 struct PillowResult {
