@@ -216,7 +216,7 @@ int run_mesh(const MeshCommand& command)
                            .max_distance = *parse_distance_limit(command.max_distance),
                            .max_distance_text = command.max_distance};
     std::cout << "wrote " << command.output << "\n"
-              << quality_report_text(result.quality, gate.max_hausdorff(result.quality));
+              << boundary_layers_text(result) << quality_report_text(result.quality, gate.max_hausdorff(result.quality));
     const std::vector<std::string> failures = gate_failures(result.quality, result.mesh(), gate);
     if (failures.empty()) return exit_ok;
     std::string reason;

@@ -55,6 +55,42 @@ double positive(const py::handle& value, const std::string& name)
     return number;
 }
 
+double in_range(double number, const std::string& name, double low, double high)
+{
+    if (!(number >= low && number <= high)) {
+        throw InputError(name + " must be in " + std::to_string(low) + ".." + std::to_string(high) + ", got " +
+                         std::to_string(number));
+    }
+    return number;
+}
+
+/// A thickness: a number > 0 (absolute) or a string "2%" (relative to the local radius).
+void first_layer(const py::handle& value, const std::string& name, BoundaryLayerOptions& layers)
+{
+    if (!py::isinstance<py::str>(value)) {
+        layers.first_thickness = positive(value, name);
+        layers.relative_to_radius = false;
+        return;
+    }
+    std::string text = value.cast<std::string>();
+    const bool relative = !text.empty() && text.back() == '%';
+    if (relative) text.pop_back();
+    double number = 0;
+    try {
+        size_t used = 0;
+        number = std::stod(text, &used);
+        if (used != text.size()) number = 0;
+    } catch (const std::exception&) {
+        number = 0;
+    }
+    if (!relative || !(number > 0) || !std::isfinite(number)) {
+        throw InputError(name + " must be a number > 0 or a percentage of the local radius such as '2%', got '" +
+                         value.cast<std::string>() + "'");
+    }
+    layers.first_thickness = number / 100;
+    layers.relative_to_radius = true;
+}
+
 [[noreturn]] void unknown(const std::string& function, const std::string& name)
 {
     throw py::type_error(function + "() got an unexpected keyword argument '" + name + "'");
@@ -75,6 +111,9 @@ MeshSettings mesh_settings(const py::kwargs& kwargs)
         else if (name == "recompute_radii") s.pipeline.skeleton.recompute_radii = boolean(value, name);
         else if (name == "samples") s.pipeline.report_distance.n_samples = integer(value, name, 1, INT_MAX);
         else if (name == "threads") s.threads = integer(value, name, 0, INT_MAX);
+        else if (name == "layers") s.pipeline.layers.count = integer(value, name, 0, 50);
+        else if (name == "first_layer") first_layer(value, name, s.pipeline.layers);
+        else if (name == "layer_growth") s.pipeline.layers.growth = in_range(positive(value, name), name, 0.5, 4);
         else unknown("mesh", name);
     }
     return s;

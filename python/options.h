@@ -18,7 +18,9 @@ struct MeshSettings {
     int threads = 0;  ///< 0: one per core
 };
 
-/// mesh(): level (0..5), resolution_scaling, pillow, recompute_radii, samples (> 0), threads (>= 0).
+/// mesh(): level (0..5), resolution_scaling, pillow, recompute_radii, samples (> 0), threads
+/// (>= 0), layers (0..50), first_layer (absolute, or "2%" of the local radius), layer_growth
+/// (0.5..4).
 MeshSettings mesh_settings(const py::kwargs& kwargs);
 
 struct QualitySettings {

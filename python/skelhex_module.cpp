@@ -117,11 +117,14 @@ PYBIND11_MODULE(skelhex, m)
 
     m.def("mesh", &mesh, py::arg("surface"), py::arg("skeleton") = py::none(),
           "mesh(surface, skeleton=None, *, level=2, hexes=None, size=None, resolution_scaling=True,\n"
-          "     pillow=True, recompute_radii=False, samples=20000, threads=0) -> MeshResult\n\n"
+          "     pillow=True, recompute_radii=False, samples=20000, threads=0, layers=0,\n"
+          "     first_layer='2%', layer_growth=1.2) -> MeshResult\n\n"
           "Runs skelhex's whole pipeline, as `skelhex mesh`. surface: a path or a (points Nx3,\n"
           "triangles Mx3) pair, repaired as the command line does; skeleton: a path, a (points Nx3,\n"
           "radii N, edges Mx2) triple, or None to extract one. hexes (a count) or size (a mean edge\n"
-          "length) choose the size instead of level. Raises InputError (a ValueError),\n"
+          "length) choose the size instead of level. layers graded boundary layers, the first\n"
+          "first_layer thick (a number: absolute; '2%': of the local radius), each next one inward\n"
+          "layer_growth times thicker; stats['boundary_layers'] measures them. Raises InputError (a ValueError),\n"
           "IoError (an OSError) or SolverError (a RuntimeError); an unknown keyword raises TypeError.");
     m.def("quality", &quality, py::arg("mesh"), py::arg("surface") = py::none(),
           "quality(mesh, surface=None, *, samples=200000, threads=0) -> dict\n\n"

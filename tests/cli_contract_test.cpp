@@ -92,6 +92,11 @@ TEST(CliContract, every_path_ends_with_the_readmes_exit_code_and_a_one_line_mess
         {"mesh " + surface + o + " --size 0", 1, error + "--size: '0' is not a size"},
         {"mesh " + surface + o + " --size 1cm", 1, error + "--size: '1cm' is not a size"},
         {"mesh " + surface + o + " --size 1% --hexes 5000", 1, error + "--hexes excludes --size"},
+        {"mesh " + surface + o + " --layers -1", 1, error + "--layers: Value -1 not in range"},
+        {"mesh " + surface + o + " --first-layer 2%", 1, error + "--first-layer requires --layers"},
+        {"mesh " + surface + o + " --layers 3 --first-layer 0", 1, error + "--first-layer: '0' is not a thickness"},
+        {"mesh " + surface + o + " --layers 3 --first-layer 2mm", 1, error + "--first-layer: '2mm' is not a thickness"},
+        {"mesh " + surface + o + " --layers 3 --layer-growth 9", 1, error + "--layer-growth: Value 9 not in range"},
         {"quality " + surface + " --samples 0", 1, error + "--samples: Value 0 not in range 1 to"},
         // Inputs that cannot be read: exit 2, naming the file.
         {"mesh " + test::quoted(missing) + o, 2, cannot_read(missing) + "no such file", out},

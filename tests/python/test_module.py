@@ -191,3 +191,21 @@ def test_mesh_takes_a_hex_count_or_an_edge_length(example):
         skelhex.mesh(str(SURFACE), SKELETON, size=-1.0)
     with pytest.raises(TypeError, match="hexes must be an int"):
         skelhex.mesh(str(SURFACE), SKELETON, hexes="many")
+
+
+def test_mesh_adds_graded_boundary_layers(example):
+    layered = skelhex.mesh(str(SURFACE), SKELETON, layers=3, first_layer="2%", layer_growth=1.5)
+    boundary_quads = example.quality["topology"]["boundary"]["quads"]
+    assert len(layered.hexes) == len(example.hexes) + 3 * boundary_quads
+    assert layered.quality["min_sj"] > 0
+    measured = layered.stats["boundary_layers"]
+    assert [l["layer"] for l in measured["layers"]] == [0, 1, 2]
+    assert all(abs(l["ratio_median"] - 1) <= 0.1 for l in measured["layers"])
+    first, second = measured["layers"][0], measured["layers"][1]
+    assert second["asked_median"] == pytest.approx(1.5 * first["asked_median"], rel=0.05)
+    absolute = skelhex.mesh(str(SURFACE), SKELETON, layers=1, first_layer=0.01)
+    assert absolute.stats["boundary_layers"]["layers"][0]["asked_median"] == pytest.approx(0.01)
+    with pytest.raises(skelhex.InputError, match="first_layer must be"):
+        skelhex.mesh(str(SURFACE), SKELETON, layers=1, first_layer="2")
+    with pytest.raises(skelhex.InputError, match="layer_growth must be in"):
+        skelhex.mesh(str(SURFACE), SKELETON, layers=1, layer_growth=9.0)

@@ -2,7 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "skelhex/io/debug_io.h"
 
+#include <locale>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "skelhex/core/error.h"
 #include "skelhex/io/hex_mesh_io.h"
@@ -43,7 +45,7 @@ void write_pipeline_dump(const std::filesystem::path& dir, const PipelineResult&
     write_hex_mesh(dir / "5_smoothed.vtk", r.smoothed, gridded_labels);
     write_hex_mesh(dir / "6_pillowed.vtk", r.pillowed.mesh);
     write_hex_mesh(dir / "7_untangled.vtk", r.untangled.mesh);
-    write_hex_mesh(dir / "8_final.vtk", r.optimized.mesh, r.fields);
+    write_hex_mesh(dir / "8_final.vtk", r.mesh(), r.fields);
 }
 
 std::string pipeline_stats_json(const PipelineResult& r)
@@ -111,7 +113,37 @@ std::string pipeline_stats_json(const PipelineResult& r)
                          {"mean_sj_after", o.mean_sj_after},
                          {"rounds_kept", o.n_rounds_kept}};
     j["retries"] = r.n_retries;
+    const BoundaryLayers::Stats& bl = r.layered.stats;
+    nlohmann::json layers = nlohmann::json::array();
+    for (const LayerThickness& t : r.layer_thickness) {
+        layers.push_back({{"layer", t.layer}, {"hexes", t.n_hexes}, {"asked_median", t.asked_median},
+                          {"median", t.median}, {"min", t.min}, {"max", t.max},
+                          {"ratio_median", t.ratio_median}, {"ratio_min", t.ratio_min},
+                          {"ratio_max", t.ratio_max}});
+    }
+    j["boundary_layers"] = {{"count", r.layer_thickness.size()},
+                            {"hexes_added", r.layered.layer.size()},
+                            {"wall_points", bl.n_wall_points},
+                            {"max_offset_stretch", bl.max_stretch},
+                            {"inverted_before_mending", bl.n_inverted},
+                            {"min_sj_before_mending", bl.min_sj},
+                            {"medians_within_10_percent", layers_within(r.layer_thickness, 0.1)},
+                            {"layers", layers}};
     return j.dump(2) + "\n";
+}
+
+std::string boundary_layers_text(const PipelineResult& r)
+{
+    std::ostringstream out;
+    out.imbue(std::locale::classic());
+    out.precision(4);
+    for (const LayerThickness& t : r.layer_thickness) {
+        out << "boundary layer " << t.layer << ": thickness median " << t.median << " (asked "
+            << t.asked_median << "), min " << t.min << ", max " << t.max
+            << "; over the asked: median " << t.ratio_median << ", min " << t.ratio_min
+            << ", max " << t.ratio_max << "\n";
+    }
+    return out.str();
 }
 
 }  // namespace skelhex

@@ -17,4 +17,8 @@ void write_pipeline_dump(const std::filesystem::path& dir, const PipelineResult&
 /// Counts, quality, distance and seconds and peak memory per stage, as JSON (for --stats).
 std::string pipeline_stats_json(const PipelineResult& result);
 
+/// The boundary layers' thicknesses measured on the final mesh, a line per layer (nothing
+/// without layers): median, min and max, absolute and over the thickness asked.
+std::string boundary_layers_text(const PipelineResult& result);
+
 }  // namespace skelhex
