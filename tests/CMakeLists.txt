@@ -208,3 +208,18 @@ add_test(NAME vessels.vmtk_surface_with_centerlines
           ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71_centerlines.vtp 0
           ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71.vtp)
 set_tests_properties(vessels.vmtk_surface_with_centerlines PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "models;vessels")
+
+# Graded boundary layers end to end (tests/check_layers.py): the VMTK artery with its
+# centerlines and 5 layers from 2 % of the local radius, and CACTUS with 3 of the default's.
+add_test(NAME vessels.layers_Case_test_71
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py $<TARGET_FILE:skelhex_cli>
+          ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/layers
+          ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71.vtp
+          ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71_centerlines.vtp 5 2%)
+set_tests_properties(vessels.layers_Case_test_71 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "models;vessels")
+add_test(NAME models.layers_cactus
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py $<TARGET_FILE:skelhex_cli>
+          ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/layers
+          ${PROJECT_SOURCE_DIR}/../shared/data/surfaces/cactus.obj
+          ${PROJECT_SOURCE_DIR}/../shared/data/skeletons/cactus.skel 3 2%)
+set_tests_properties(models.layers_cactus PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS models)

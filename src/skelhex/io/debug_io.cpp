@@ -122,6 +122,9 @@ std::string pipeline_stats_json(const PipelineResult& r)
                           {"ratio_max", t.ratio_max}});
     }
     j["boundary_layers"] = {{"count", r.layer_thickness.size()},
+                            {"first_layer", r.layered.options.first_thickness},
+                            {"first_layer_relative_to_radius", r.layered.options.relative_to_radius},
+                            {"growth", r.layered.options.growth},
                             {"hexes_added", r.layered.layer.size()},
                             {"wall_points", bl.n_wall_points},
                             {"max_offset_stretch", bl.max_stretch},

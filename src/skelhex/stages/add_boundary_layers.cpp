@@ -64,7 +64,7 @@ BoundaryLayers add_boundary_layers(const HexMesh& mesh,
 {
     SKH_ASSERT(!options.relative_to_radius || local_radius.size() == mesh.points.size());
     const int n = std::max(options.count, 0);
-    BoundaryLayers result{mesh, {}, {}, {}, {}, {}, {}};
+    BoundaryLayers result{mesh, {}, {}, {}, {}, {}, options, {}};
     const std::vector<BoundaryQuad> boundary = build_topology(mesh).boundary;
     const std::vector<Vec3> offset = offset_directions(mesh, boundary, options.max_offset_stretch);
 

@@ -42,6 +42,7 @@ struct BoundaryLayers {
     std::vector<double> asked;      ///< per layer hex: the thickness asked (mean over its corners)
     std::vector<bool> on_wall;      ///< per point of `mesh`: on its boundary
     std::vector<bool> in_layers;    ///< per point of `mesh`: a corner of a layer hex
+    BoundaryLayerOptions options;   ///< as asked
     struct Stats {
         int n_wall_points = 0;
         double max_stretch = 1;   ///< the largest offset length over the depth (creases)
