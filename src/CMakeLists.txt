@@ -59,6 +59,7 @@ add_library(skelhex
   skelhex/stages/grade_structure.cpp
   skelhex/stages/hex_origins.cpp
   skelhex/stages/measure_boundary_layers.cpp
+  skelhex/stages/mend_under_layers.cpp
   skelhex/stages/move_nodes_inside.cpp
   skelhex/stages/pillow.cpp
   skelhex/stages/prepare_skeleton.cpp

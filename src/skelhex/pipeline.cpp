@@ -16,6 +16,7 @@
 #include "skelhex/quality/describe_hex_mesh.h"
 #include "skelhex/quality/hex_quality.h"
 #include "skelhex/stages/hex_origins.h"
+#include "skelhex/stages/mend_under_layers.h"
 #include "skelhex/stages/refine_fitted.h"
 #include "skelhex/stages/refine_structure.h"
 #include "skelhex/stages/smooth_interior.h"
@@ -118,25 +119,6 @@ void untangle_and_optimise(const HexMesh& start,
             " -> ", rs.mean_sj_after, ", ", rs.n_rounds_kept, " rounds kept"));
 }
 
-/// The local radius at the boundary points of `mesh` (0 elsewhere).
-std::vector<double> boundary_radii(const HexMesh& mesh, const Skeleton& skeleton)
-{
-    std::vector<int> boundary;
-    std::vector<bool> seen(mesh.points.size(), false);
-    for (const BoundaryQuad& quad : build_topology(mesh).boundary) {
-        for (int v : quad.corners) {
-            if (!seen[v]) boundary.push_back(v);
-            seen[v] = true;
-        }
-    }
-    std::vector<Vec3> points;
-    for (int v : boundary) points.push_back(mesh.points[v]);
-    const std::vector<double> at = skeleton_radius_at(skeleton, points);
-    std::vector<double> radius(mesh.points.size(), 0);
-    for (size_t i = 0; i < boundary.size(); ++i) radius[boundary[i]] = at[i];
-    return radius;
-}
-
 /// The pillow's options: with boundary layers, room for them and the next one, layer_room
 /// times over.
 PillowOptions pillow_options(const HexMesh& smoothed, const Skeleton& skeleton, const PipelineOptions& options)
@@ -144,7 +126,7 @@ PillowOptions pillow_options(const HexMesh& smoothed, const Skeleton& skeleton, 
     PillowOptions pillowing = options.pillow;
     const BoundaryLayerOptions& layers = options.layers;
     if (layers.count <= 0) return pillowing;
-    const std::vector<double> radius = boundary_radii(smoothed, skeleton);
+    const std::vector<double> radius = skeleton_radius_at_boundary(smoothed, skeleton);
     pillowing.min_thickness.resize(radius.size());
     for (size_t v = 0; v < radius.size(); ++v)
         pillowing.min_thickness[v] =
@@ -462,21 +444,6 @@ void reach_max_distance(const HexMesh& fitted,
     }
 }
 
-/// Where the optimised mesh had too little room under the wall, the layers leave the hexes
-/// above them inverted: the points off the layers are then untangled and optimised, the layers
-/// locked. Returns the mesh mended and the untangling's and optimisation's summary.
-std::pair<HexMesh, std::string> mend_under_layers(const BoundaryLayers& layered, const PipelineOptions& options)
-{
-    const HexMesh& mesh = layered.mesh;
-    const SurfaceAttraction nothing_on_surface;
-    const UntangleResult untangled =
-        untangle(mesh, layered.in_layers, mean_edge_lengths(mesh), nothing_on_surface, options.untangle);
-    const RaiseWorstResult optimised = raise_worst(untangled.mesh, layered.in_layers, nothing_on_surface, options.raise_worst);
-    return {optimised.mesh, cat("under the layers: ", untangled.stats.n_inverted_before, " -> ",
-                                untangled.stats.n_inverted_after, " inverted, min SJ ",
-                                optimised.stats.min_sj_after)};
-}
-
 /// The boundary layers on the final mesh, measured, and its quality again, into r.
 void add_layers(const TriMesh& surface,
                 const SurfaceIndex& index,
@@ -485,15 +452,18 @@ void add_layers(const TriMesh& surface,
                 StageClock& clock)
 {
     const HexMesh& final_mesh = r.optimized.mesh;
-    r.layered = add_boundary_layers(final_mesh, boundary_radii(final_mesh, r.prepared.skeleton), options.layers);
+    r.layered = add_boundary_layers(final_mesh, skeleton_radius_at_boundary(final_mesh, r.prepared.skeleton), options.layers);
     const BoundaryLayers::Stats& ls = r.layered.stats;
     clock.done("boundary layers", cat(options.layers.count, " layers over ", ls.n_wall_points, " wall points: ",
                                       r.layered.layer.size(), " hexes added, min SJ ", ls.min_sj, ", ",
                                       ls.n_inverted, " inverted"));
     if (ls.n_inverted > 0) {
-        auto [mended, summary] = mend_under_layers(r.layered, options);
-        r.layered.mesh = std::move(mended);
-        clock.done("mending", summary);
+        MendedLayers mended = mend_under_layers(r.layered, {.untangle = options.untangle, .raise_worst = options.raise_worst});
+        const MendedLayers::Stats& ms = mended.stats;
+        clock.done("mending", cat("under the layers: ", ms.n_inverted_before, " -> ", ms.n_inverted_after,
+                                  " inverted, min SJ ", ms.min_sj_after, ", ", ms.n_layer_points_freed,
+                                  " layer points freed"));
+        r.layered.mesh = std::move(mended.mesh);
     }
     r.layer_thickness = measure_boundary_layers(r.layered.mesh, final_mesh.hexes.size(), r.layered.layer, r.layered.asked);
     r.quality = evaluate_quality(r.mesh(), surface, index, options.report_distance);

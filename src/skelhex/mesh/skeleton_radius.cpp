@@ -7,6 +7,7 @@
 
 #include "skelhex/core/assert.h"
 #include "skelhex/core/parallel.h"
+#include "skelhex/mesh/hex_topology.h"
 
 namespace skelhex {
 namespace {
@@ -50,6 +51,25 @@ std::vector<double> skeleton_radius_at(const Skeleton& skeleton, const std::vect
     parallel_for(points.size(), [&](size_t begin, size_t end) {
         for (size_t i = begin; i < end; ++i) radius[i] = radius_at(skeleton, points[i]);
     });
+    return radius;
+}
+
+std::vector<double> skeleton_radius_at_boundary(const HexMesh& mesh, const Skeleton& skeleton)
+{
+    std::vector<int> boundary;
+    std::vector<bool> seen(mesh.points.size(), false);
+    for (const BoundaryQuad& quad : build_topology(mesh).boundary) {
+        for (int v : quad.corners) {
+            if (!seen[v]) boundary.push_back(v);
+            seen[v] = true;
+        }
+    }
+    std::vector<Vec3> points;
+    points.reserve(boundary.size());
+    for (int v : boundary) points.push_back(mesh.points[v]);
+    const std::vector<double> at = skeleton_radius_at(skeleton, points);
+    std::vector<double> radius(mesh.points.size(), 0);
+    for (size_t i = 0; i < boundary.size(); ++i) radius[boundary[i]] = at[i];
     return radius;
 }
 
