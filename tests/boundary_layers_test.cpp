@@ -13,6 +13,8 @@
 #include "skelhex/stages/add_boundary_layers.h"
 #include "skelhex/stages/hex_origins.h"
 #include "skelhex/stages/measure_boundary_layers.h"
+#include "skelhex/stages/mend_under_layers.h"
+#include "skelhex/stages/pillow.h"
 
 namespace skelhex {
 namespace {
@@ -93,6 +95,46 @@ TEST(BoundaryLayers, layers_too_deep_for_the_hexes_under_the_wall_invert_them_an
         add_boundary_layers(box, {}, {.count = 2, .first_thickness = 0.6, .relative_to_radius = false, .growth = 1});
     EXPECT_GT(layered.stats.n_inverted, 0);
     EXPECT_LE(layered.stats.min_sj, 0);
+}
+
+TEST(BoundaryLayers, mending_moves_the_points_under_layers_too_deep_and_keeps_the_layers)
+{
+    // A pillowed box: wall quads of width 1 over a pillow layer 0.4 thick, and layers that end
+    // 0.6 deep.
+    const HexMesh box = pillow(test::hex_grid(4, 4, 4)).mesh;
+    const BoundaryLayers layered =
+        add_boundary_layers(box, {}, {.count = 2, .first_thickness = 0.3, .relative_to_radius = false, .growth = 1});
+    ASSERT_GT(layered.stats.n_inverted, 0);
+    const MendedLayers mended = mend_under_layers(layered);
+    EXPECT_EQ(mended.stats.n_inverted_before, layered.stats.n_inverted);
+    EXPECT_EQ(mended.stats.n_inverted_after, 0);
+    EXPECT_EQ(mended.stats.n_layer_points_freed, 0);  // no layer hex was inverted
+    EXPECT_GT(min_sj(mended.mesh), 0);
+    EXPECT_EQ(mended.mesh.hexes, layered.mesh.hexes);
+    for (size_t v = 0; v < layered.mesh.points.size(); ++v) {
+        if (!layered.in_layers[v]) continue;
+        EXPECT_EQ(mended.mesh.points[v], layered.mesh.points[v]) << "point " << v;
+    }
+    const std::vector<LayerThickness> measured =
+        measure_boundary_layers(mended.mesh, box.hexes.size(), layered.layer, layered.asked);
+    EXPECT_TRUE(layers_within(measured, 1e-9));
+}
+
+TEST(BoundaryLayers, layer_hexes_folded_at_the_edges_of_a_box_are_mended_too)
+{
+    // Layers 1.2 deep on unit cubes: at the box's edges and corners the offsets cross.
+    const HexMesh box = test::hex_grid(8, 8, 8);
+    const BoundaryLayers layered =
+        add_boundary_layers(box, {}, {.count = 2, .first_thickness = 0.6, .relative_to_radius = false, .growth = 1});
+    ASSERT_GT(layered.stats.n_inverted, 0);
+    const MendedLayers mended = mend_under_layers(layered);
+    EXPECT_EQ(mended.stats.n_inverted_after, 0);
+    EXPECT_GT(mended.stats.n_layer_points_freed, 0);
+    EXPECT_GT(min_sj(mended.mesh), 0);
+    for (size_t v = 0; v < layered.mesh.points.size(); ++v) {
+        if (!layered.on_wall[v]) continue;
+        EXPECT_EQ(mended.mesh.points[v], layered.mesh.points[v]) << "point " << v;
+    }
 }
 
 TEST(BoundaryLayers, zero_layers_leave_the_mesh_as_it_is)
