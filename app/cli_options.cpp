@@ -24,6 +24,15 @@ std::optional<DistanceLimit> parse_distance_limit(const std::string& text)
     return limit;
 }
 
+BoundaryLayerOptions MeshCommand::layer_options() const
+{
+    const DistanceLimit first = parse_distance_limit(first_layer).value_or(DistanceLimit{});
+    return {.count = layers,
+            .first_thickness = first.is_relative ? first.value / 100 : first.value,
+            .relative_to_radius = first.is_relative,
+            .growth = layer_growth};
+}
+
 namespace {
 
 // CLI11's own PositiveNumber and NonNegativeNumber print the largest double in full.
@@ -86,6 +95,9 @@ void declare_options(CLI::App& app, CommandLine& line)
         }
         if (!command.surface_out.empty() && command.from_skeleton.empty()) {
             throw CLI::ValidationError("--surface-out", "needs --from-skeleton");
+        }
+        if (const auto why = layers_too_deep(command.layer_options(), 0); why && command.layer_options().relative_to_radius) {
+            throw CLI::ValidationError("--layers", *why);
         }
     });
     mesh->add_option("-o,--output", line.mesh.output,

@@ -69,6 +69,9 @@ struct MeshCommand {
     int layers = 0;                   ///< graded boundary layers
     std::string first_layer = "2%";   ///< absolute, or relative to the local radius with %
     double layer_growth = BoundaryLayerOptions{}.growth;
+
+    /// The layers asked; first_layer must be a valid thickness.
+    BoundaryLayerOptions layer_options() const;
 };
 
 /// `skelhex skeleton SURFACE [SKELETON] -o OUT.{skel,obj}`

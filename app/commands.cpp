@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
@@ -166,11 +167,7 @@ int run_mesh(const MeshCommand& command)
     options.size.hexes = static_cast<double>(command.hexes);
     if (!command.size.empty()) options.size.edge_length = parse_distance_limit(command.size)->absolute(diagonal);
     options.max_distance = parse_distance_limit(command.max_distance)->absolute(diagonal);
-    const DistanceLimit first_layer = *parse_distance_limit(command.first_layer);
-    options.layers = {.count = command.layers,
-                      .first_thickness = first_layer.is_relative ? first_layer.value / 100 : first_layer.value,
-                      .relative_to_radius = first_layer.is_relative,
-                      .growth = command.layer_growth};
+    options.layers = command.layer_options();
     ProgressLine progress = terminal_progress_line();
     // Errors of the pipeline are the skeleton's when one is given, else the surface's.
     const std::string& blamed = from_skeleton ? command.from_skeleton : (skeleton ? command.skeleton : command.surface);
@@ -205,6 +202,15 @@ int run_mesh(const MeshCommand& command)
         }
     }();
     for (const auto& warning : result.prepared.warnings) log_warning("skeleton: " + warning);
+    if (!layers_within(result.layer_thickness, 0.1)) {
+        std::string off;
+        for (const LayerThickness& t : result.layer_thickness) {
+            if (std::abs(t.ratio_median - 1) > 0.1)
+                off += (off.empty() ? "" : ", ") + ("layer " + std::to_string(t.layer) + " " + fixed_text(t.ratio_median, 2));
+        }
+        log_warning("boundary layers: median thickness more than 10 % off the one asked (" + off +
+                    " times it): the mesh has too little room under the wall there; thinner or fewer layers would fit");
+    }
     write_hex_mesh(command.output, result.mesh(), result.fields, write_options);
     if (!command.boundary_out.empty()) {
         write_boundary_quads(command.boundary_out, result.mesh(), result.fields);

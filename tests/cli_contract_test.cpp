@@ -97,6 +97,10 @@ TEST(CliContract, every_path_ends_with_the_readmes_exit_code_and_a_one_line_mess
         {"mesh " + surface + o + " --layers 3 --first-layer 0", 1, error + "--first-layer: '0' is not a thickness"},
         {"mesh " + surface + o + " --layers 3 --first-layer 2mm", 1, error + "--first-layer: '2mm' is not a thickness"},
         {"mesh " + surface + o + " --layers 3 --layer-growth 9", 1, error + "--layer-growth: Value 9 not in range"},
+        {"mesh " + surface + o + " --layers 10 --first-layer 10% --layer-growth 1.5", 1,
+         error + "--layers: the 10 boundary layers would be 11.3 times the local radius deep"},
+        {"mesh " + surface + " " + skeleton + o + " --layers 4 --first-layer 1", 2,
+         error + example_skeleton.string() + ": the 4 boundary layers would be 5.37 deep, as deep as the skeleton's largest radius", out},
         {"quality " + surface + " --samples 0", 1, error + "--samples: Value 0 not in range 1 to"},
         // Inputs that cannot be read: exit 2, naming the file.
         {"mesh " + test::quoted(missing) + o, 2, cannot_read(missing) + "no such file", out},

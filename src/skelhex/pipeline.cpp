@@ -120,7 +120,7 @@ void untangle_and_optimise(const HexMesh& start,
 }
 
 /// The pillow's options: with boundary layers, room for them and the next one, layer_room
-/// times over.
+/// times over, but at most max_layer_room of the local radius.
 PillowOptions pillow_options(const HexMesh& smoothed, const Skeleton& skeleton, const PipelineOptions& options)
 {
     PillowOptions pillowing = options.pillow;
@@ -130,7 +130,8 @@ PillowOptions pillow_options(const HexMesh& smoothed, const Skeleton& skeleton, 
     pillowing.min_thickness.resize(radius.size());
     for (size_t v = 0; v < radius.size(); ++v)
         pillowing.min_thickness[v] =
-            options.layer_room * layers_depth(first_layer_at(layers, radius[v]), layers.growth, layers.count + 1);
+            std::min(options.layer_room * layers_depth(first_layer_at(layers, radius[v]), layers.growth, layers.count + 1),
+                     options.max_layer_room * radius[v]);
     return pillowing;
 }
 
@@ -451,6 +452,9 @@ void add_layers(const TriMesh& surface,
                 PipelineResult& r,
                 StageClock& clock)
 {
+    const std::vector<double>& radii = r.prepared.skeleton.radii;
+    if (const auto why = layers_too_deep(options.layers, *std::max_element(radii.begin(), radii.end())))
+        throw InputError(*why);
     const HexMesh& final_mesh = r.optimized.mesh;
     r.layered = add_boundary_layers(final_mesh, skeleton_radius_at_boundary(final_mesh, r.prepared.skeleton), options.layers);
     const BoundaryLayers::Stats& ls = r.layered.stats;
@@ -529,6 +533,9 @@ PipelineResult run_pipeline(const TriMesh& surface,
                             const std::function<void(const StageReport&)>& on_stage,
                             const StageProgress& on_progress)
 {
+    if (options.layers.relative_to_radius) {
+        if (const auto why = layers_too_deep(options.layers, 0)) throw InputError(*why);
+    }
     PipelineResult r;
     StageClock clock(r, on_stage, on_progress);
     const SurfaceIndex index(surface);

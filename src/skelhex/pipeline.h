@@ -93,6 +93,7 @@ struct PipelineOptions {
     /// and one more (its remainder at least the next layer's thickness), so that the
     /// optimised mesh has room for them.
     double layer_room = 1.25;
+    double max_layer_room = 0.5;  ///< of the local radius: deeper, the pillow crosses the axis
 };
 
 /// What the fidelity target (PipelineOptions::max_distance) made the pipeline do.

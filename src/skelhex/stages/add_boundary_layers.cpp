@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <locale>
+#include <sstream>
 
 #include "skelhex/core/assert.h"
 #include "skelhex/mesh/hex_topology.h"
@@ -56,6 +58,25 @@ double layers_depth(double first, double growth, int k)
 double first_layer_at(const BoundaryLayerOptions& options, double radius)
 {
     return options.relative_to_radius ? options.first_thickness * radius : options.first_thickness;
+}
+
+std::optional<std::string> layers_too_deep(const BoundaryLayerOptions& options, double largest_radius)
+{
+    if (options.count <= 0) return std::nullopt;
+    const double depth = layers_depth(options.first_thickness, options.growth, options.count);
+    std::ostringstream why;
+    why.imbue(std::locale::classic());
+    why.precision(3);
+    if (options.relative_to_radius && depth >= 1) {
+        why << "the " << options.count << " boundary layers would be " << depth
+            << " times the local radius deep: they must stay under 1";
+    } else if (!options.relative_to_radius && depth >= largest_radius) {
+        why << "the " << options.count << " boundary layers would be " << depth
+            << " deep, as deep as the skeleton's largest radius (" << largest_radius << ") or deeper";
+    } else {
+        return std::nullopt;
+    }
+    return why.str();
 }
 
 BoundaryLayers add_boundary_layers(const HexMesh& mesh,

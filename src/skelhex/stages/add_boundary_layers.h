@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "skelhex/mesh/hex_mesh.h"
@@ -30,6 +32,11 @@ double layers_depth(double first, double growth, int k);
 
 /// The first layer's thickness where the local radius is `radius`.
 double first_layer_at(const BoundaryLayerOptions& options, double radius);
+
+/// Why layers of `options` cannot be made under a wall whose local radius is at most
+/// `largest_radius`: they would be as deep as the radius or deeper (for a thickness relative to
+/// the radius, whatever the radius). Nothing when they can.
+std::optional<std::string> layers_too_deep(const BoundaryLayerOptions& options, double largest_radius);
 
 struct BoundaryLayers {
     /// The input's points first (same indices; its boundary points moved inward), then per
