@@ -209,3 +209,5 @@ def test_mesh_adds_graded_boundary_layers(example):
         skelhex.mesh(str(SURFACE), SKELETON, layers=1, first_layer="2")
     with pytest.raises(skelhex.InputError, match="layer_growth must be in"):
         skelhex.mesh(str(SURFACE), SKELETON, layers=1, layer_growth=9.0)
+    with pytest.raises(skelhex.InputError, match="11.3 times the local radius deep"):
+        skelhex.mesh(str(SURFACE), SKELETON, layers=10, first_layer="10%", layer_growth=1.5)
