@@ -50,6 +50,13 @@ TEST(BoundaryLayers, a_box_gets_its_layers_exactly_as_asked_at_its_edges_and_cor
 
     ASSERT_EQ(layered.mesh.hexes.size(), box.hexes.size() + 3 * static_cast<size_t>(n_quads));
     EXPECT_EQ(layered.layer.size(), 3 * static_cast<size_t>(n_quads));
+    // Each layer-0 hex has its outer face on the wall quad of the face it covers.
+    for (size_t i = 0; i < static_cast<size_t>(n_quads); ++i) {
+        const auto& h = layered.mesh.hexes[box.hexes.size() + i];
+        const auto& face = hex_faces[static_cast<size_t>(layered.owner_face[i])];
+        for (int c = 0; c < 4; ++c)
+            EXPECT_EQ(layered.mesh.points[h[4 + c]], box.points[box.hexes[layered.layer_owner[i]][face[c]]]);
+    }
     EXPECT_EQ(layered.stats.n_inverted, 0);
     EXPECT_GT(min_sj(layered.mesh), 0.3);
     expect_conforming(layered.mesh);

@@ -85,7 +85,7 @@ BoundaryLayers add_boundary_layers(const HexMesh& mesh,
 {
     SKH_ASSERT(!options.relative_to_radius || local_radius.size() == mesh.points.size());
     const int n = std::max(options.count, 0);
-    BoundaryLayers result{mesh, {}, {}, {}, {}, {}, options, {}};
+    BoundaryLayers result{mesh, {}, {}, {}, {}, {}, {}, options, {}};
     const std::vector<BoundaryQuad> boundary = build_topology(mesh).boundary;
     const std::vector<Vec3> offset = offset_directions(mesh, boundary, options.max_offset_stretch);
 
@@ -123,6 +123,7 @@ BoundaryLayers add_boundary_layers(const HexMesh& mesh,
                                          outer[c[0]], outer[c[1]], outer[c[2]], outer[c[3]]});
             result.layer.push_back(k);
             result.layer_owner.push_back(quad.hex);
+            result.owner_face.push_back(quad.local_face);
             double asked = 0;
             for (int v : c) asked += first[v];
             result.asked.push_back(asked / 4 * std::pow(options.growth, k));

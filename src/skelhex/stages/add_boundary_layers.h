@@ -46,6 +46,7 @@ struct BoundaryLayers {
     HexMesh mesh;
     std::vector<int> layer;         ///< per layer hex: its layer, 0 at the wall
     std::vector<int> layer_owner;   ///< per layer hex: the input hex whose boundary face it covers
+    std::vector<int> owner_face;    ///< per layer hex: that face, an index into hex_faces
     std::vector<double> asked;      ///< per layer hex: the thickness asked (mean over its corners)
     std::vector<bool> on_wall;      ///< per point of `mesh`: on its boundary
     std::vector<bool> in_layers;    ///< per point of `mesh`: a corner of a layer hex
