@@ -9,6 +9,7 @@
 #include "skelhex/core/memory.h"
 #include "skelhex/core/timer.h"
 #include "skelhex/mesh/hex_topology.h"
+#include "skelhex/mesh/skeleton_radius.h"
 #include "skelhex/mesh/skeleton_scale.h"
 #include "skelhex/mesh/surface_distance.h"
 #include "skelhex/mesh/surface_index.h"
@@ -16,6 +17,7 @@
 #include "skelhex/quality/hex_quality.h"
 #include "skelhex/stages/branch_levels.h"
 #include "skelhex/stages/hex_origins.h"
+#include "skelhex/stages/mend_under_layers.h"
 #include "skelhex/stages/refine_fitted.h"
 #include "skelhex/stages/refine_structure.h"
 #include "skelhex/stages/smooth_interior.h"
@@ -118,8 +120,25 @@ void untangle_and_optimise(const HexMesh& start,
             " -> ", rs.mean_sj_after, ", ", rs.n_rounds_kept, " rounds kept"));
 }
 
+/// The pillow's options: with boundary layers, room for them and the next one, layer_room
+/// times over, but at most max_layer_room of the local radius.
+PillowOptions pillow_options(const HexMesh& smoothed, const Skeleton& skeleton, const PipelineOptions& options)
+{
+    PillowOptions pillowing = options.pillow;
+    const BoundaryLayerOptions& layers = options.layers;
+    if (layers.count <= 0) return pillowing;
+    const std::vector<double> radius = skeleton_radius_at_boundary(smoothed, skeleton);
+    pillowing.min_thickness.resize(radius.size());
+    for (size_t v = 0; v < radius.size(); ++v)
+        pillowing.min_thickness[v] =
+            std::min(options.layer_room * layers_depth(first_layer_at(layers, radius[v]), layers.growth, layers.count + 1),
+                     options.max_layer_room * radius[v]);
+    return pillowing;
+}
+
 /// The stages from the projection of the gridded structure to the optimisation, into r.
 void mesh_from_projection(const TubularStructure& gridded,
+                          const Skeleton& skeleton,
                           const TriMesh& surface,
                           const SurfaceIndex& index,
                           const PipelineOptions& options,
@@ -140,7 +159,7 @@ void mesh_from_projection(const TubularStructure& gridded,
 
     std::vector<bool> on_surface = r.projected.is_boundary;
     if (options.use_pillow) {
-        r.pillowed = pillow(r.smoothed, options.pillow);
+        r.pillowed = pillow(r.smoothed, pillow_options(r.smoothed, skeleton, options));
         on_surface.assign(r.pillowed.mesh.points.size(), false);
         for (int copy : r.pillowed.point_copy) {
             if (copy != no_index) on_surface[copy] = true;
@@ -293,7 +312,7 @@ void mesh_from_skeleton(const TriMesh& surface,
     if (options.max_hexes > 0 && n_hexes > options.max_hexes)
         throw TooManyHexes(n_hexes, options.max_hexes, r.gridded.level);
 
-    mesh_from_projection(r.gridded, surface, index, options, options.projection, r, clock);
+    mesh_from_projection(r.gridded, r.prepared.skeleton, surface, index, options, options.projection, r, clock);
     // Over a small feature a few boundary quads can stay folded, and whether the untangling
     // then frees every hex turns on the last bits of the projection (ARMADILLO left one
     // inverted hex after a change of tie-breaking between equally close triangles, and none
@@ -305,7 +324,7 @@ void mesh_from_skeleton(const TriMesh& surface,
         ++r.n_retries;
         projection.unfold_iterations = 4 * std::max(projection.unfold_iterations, 1);
         PipelineResult again;
-        mesh_from_projection(r.gridded, surface, index, options, projection, again, nullptr);
+        mesh_from_projection(r.gridded, r.prepared.skeleton, surface, index, options, projection, again, nullptr);
         const int after = n_inverted(again.optimized.mesh);
         const bool better =
             after < before || (after == before &&
@@ -377,6 +396,7 @@ HexMeshFields final_fields(const PipelineResult& r, bool refined)
 {
     std::vector<HexOrigin> origin = pillowed_origins(structure_origins(r.gridded), r.pillowed);
     if (refined) origin = refined_origins(origin, r.refined);
+    if (!r.layered.layer.empty()) origin = layered_origins(origin, r.layered);
     return describe_hex_mesh(r.mesh(), std::move(origin));
 }
 
@@ -517,6 +537,35 @@ void adopt_default_fit(PipelineResult plain, PipelineResult& r)
     r.size = std::move(choice);
 }
 
+/// The boundary layers on the final mesh, measured, and its quality again, into r.
+void add_layers(const TriMesh& surface,
+                const SurfaceIndex& index,
+                const PipelineOptions& options,
+                PipelineResult& r,
+                StageClock& clock)
+{
+    const std::vector<double>& radii = r.prepared.skeleton.radii;
+    if (const auto why = layers_too_deep(options.layers, *std::max_element(radii.begin(), radii.end())))
+        throw InputError(*why);
+    const HexMesh& final_mesh = r.optimized.mesh;
+    r.layered = add_boundary_layers(final_mesh, skeleton_radius_at_boundary(final_mesh, r.prepared.skeleton), options.layers);
+    const BoundaryLayers::Stats& ls = r.layered.stats;
+    clock.done("boundary layers", cat(options.layers.count, " layers over ", ls.n_wall_points, " wall points: ",
+                                      r.layered.layer.size(), " hexes added, min SJ ", ls.min_sj, ", ",
+                                      ls.n_inverted, " inverted"));
+    if (ls.n_inverted > 0) {
+        MendedLayers mended = mend_under_layers(r.layered, {.untangle = options.untangle, .raise_worst = options.raise_worst});
+        const MendedLayers::Stats& ms = mended.stats;
+        clock.done("mending", cat("under the layers: ", ms.n_inverted_before, " -> ", ms.n_inverted_after,
+                                  " inverted, min SJ ", ms.min_sj_after, ", ", ms.n_layer_points_freed,
+                                  " layer points freed"));
+        r.layered.mesh = std::move(mended.mesh);
+    }
+    r.layer_thickness = measure_boundary_layers(r.layered.mesh, final_mesh.hexes.size(), r.layered.layer, r.layered.asked);
+    r.quality = evaluate_quality(r.mesh(), surface, index, options.report_distance);
+    clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));
+}
+
 /// A fit at a gridding finer along the arcs or across than the default's projects more rays
 /// across small features and can fold quads that the untangler frees only by releasing the
 /// boundary (ARMADILLO at 1.8 times the default count: min SJ .07, Hausdorff 9 %). So that mesh
@@ -564,6 +613,9 @@ PipelineResult run_pipeline(const TriMesh& surface,
                             const std::function<void(const StageReport&)>& on_stage,
                             const StageProgress& on_progress)
 {
+    if (options.layers.relative_to_radius) {
+        if (const auto why = layers_too_deep(options.layers, 0)) throw InputError(*why);
+    }
     PipelineResult r;
     StageClock clock(r, on_stage, on_progress);
     const SurfaceIndex index(surface);
@@ -610,6 +662,7 @@ PipelineResult run_pipeline(const TriMesh& surface,
     r.quality = evaluate_quality(r.optimized.mesh, surface, index, options.report_distance);
     clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));
     reach_max_distance(fitted, surface, index, options, r, clock);
+    if (options.layers.count > 0) add_layers(surface, index, options, r, clock);
     r.fields = final_fields(r, r.refined.stats.factor > 1);
     return r;
 }
