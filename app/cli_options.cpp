@@ -67,6 +67,9 @@ void declare_options(CLI::App& app, CommandLine& line)
                      "Mesh the tubes of this skeleton's radii instead of a surface (no SURFACE then)");
     mesh->add_option("--surface-out", line.mesh.surface_out,
                      "With --from-skeleton: write the tube surface (.obj, .off, .ply, .stl)");
+    mesh->add_flag("--open-ends", line.mesh.open_ends,
+                   "With --from-skeleton: cut the tubes flat at every leaf and end the mesh there in flat caps "
+                   "(boundary groups cap_0, ...), as the open ends of a surface");
     mesh->callback([&command = line.mesh] {
         if (command.from_skeleton.empty() && command.surface.empty()) {
             throw CLI::RequiredError("SURFACE (or --from-skeleton SKELETON)");
@@ -76,6 +79,9 @@ void declare_options(CLI::App& app, CommandLine& line)
         }
         if (!command.surface_out.empty() && command.from_skeleton.empty()) {
             throw CLI::ValidationError("--surface-out", "needs --from-skeleton");
+        }
+        if (command.open_ends && command.from_skeleton.empty()) {
+            throw CLI::ValidationError("--open-ends", "needs --from-skeleton (a surface's open ends are kept open without it)");
         }
     });
     mesh->add_option("-o,--output", line.mesh.output,

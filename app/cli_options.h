@@ -49,6 +49,7 @@ struct MeshCommand {
     std::string skeleton;
     std::string from_skeleton;  ///< a skeleton whose tubes make the surface
     std::string surface_out;    ///< where to write that surface
+    bool open_ends = false;     ///< that surface cut flat at the leaves, meshed with flat caps
     std::string output;
     std::string boundary_out;  ///< the boundary quads with their group ids
     bool ascii = false;        ///< every format as text, .vtu included

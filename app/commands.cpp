@@ -29,6 +29,7 @@
 #include "skelhex/io/report_io.h"
 #include "skelhex/io/skeleton_io.h"
 #include "skelhex/io/tri_mesh_io.h"
+#include "skelhex/mesh/open_ends.h"
 #include "skelhex/mesh/skeleton_check.h"
 #include "skelhex/mesh/skeleton_scale.h"
 #include "skelhex/mesh/surface_index.h"
@@ -69,17 +70,49 @@ ProgressLine terminal_progress_line()
                         });
 }
 
-RepairedSurface load_surface(const std::string& path)
+TriMesh read_surface(const std::string& path)
 {
-    Timer timer;
     TriMeshRead read = read_tri_mesh(path);
     for (const auto& warning : read.warnings) log_warning(path + ": " + warning);
-    RepairedSurface surface = about_file(path, [&] { return repair_surface(read.mesh); });
+    return std::move(read.mesh);
+}
+
+RepairedSurface load_surface(const std::string& path, const TriMesh& input)
+{
+    Timer timer;
+    RepairedSurface surface = about_file(path, [&] { return repair_surface(input); });
     for (const auto& repair : surface.repairs) log_warning(path + ": repaired: " + repair);
     log_info("surface " + path + ": " + std::to_string(surface.mesh.points.size()) + " points, " +
              std::to_string(surface.mesh.triangles.size()) + " triangles (" +
              std::to_string(timer.seconds()) + " s)");
     return surface;
+}
+
+RepairedSurface load_surface(const std::string& path)
+{
+    return load_surface(path, read_surface(path));
+}
+
+/// The holes of `input` that end a branch of `skeleton` filled flat, the others as any hole,
+/// and those ends: the open ends of the mesh.
+std::pair<RepairedSurface, std::vector<OpenEnd>> with_open_ends(const std::string& path, const TriMesh& input,
+                                                                const Skeleton& skeleton, bool log_repairs)
+{
+    Timer timer;
+    SurfaceRepairOptions options;
+    options.fill_flat = [&skeleton](const std::vector<Vec3>& loop) { return leaf_ended_by(loop, skeleton) != no_index; };
+    RepairedSurface surface = about_file(path, [&] { return repair_surface(input, options); });
+    if (log_repairs) {
+        for (const auto& repair : surface.repairs) log_warning(path + ": repaired: " + repair);
+    }
+    std::vector<OpenEnd> ends = find_open_ends(surface, skeleton);
+    std::string leaves;
+    for (const OpenEnd& end : ends) leaves += (leaves.empty() ? "" : ", ") + std::to_string(end.leaf);
+    log_info("surface " + path + ": " + std::to_string(surface.mesh.points.size()) + " points, " +
+             std::to_string(surface.mesh.triangles.size()) + " triangles, " + std::to_string(ends.size()) + " of " +
+             std::to_string(surface.holes.size()) + " holes end a skeleton branch and stay open as flat caps" +
+             (ends.empty() ? "" : " (leaves " + leaves + ")") + " (" + fixed_text(timer.seconds(), 2) + " s)");
+    return {std::move(surface), std::move(ends)};
 }
 
 HexMeshWriteOptions encoding_options(bool ascii, bool binary)
@@ -108,20 +141,28 @@ void check_surface_output(const std::string& path)
     check_can_write(path);
 }
 
-/// The tubes of a skeleton's radii as the surface to mesh, with the skeleton they came from.
-std::pair<RepairedSurface, Skeleton> surface_from_skeleton(const MeshCommand& command)
+/// The tubes of a skeleton's radii as the surface to mesh, with the skeleton they came from
+/// and, with --open-ends, the ends cut open.
+std::tuple<RepairedSurface, Skeleton, std::vector<OpenEnd>> surface_from_skeleton(const MeshCommand& command)
 {
     Timer timer;
     const Skeleton skeleton = about_file(command.from_skeleton, [&] {
         return with_known_radii(load_skeleton(command.from_skeleton).skeleton);
     });
-    const TriMesh tubes = about_file(command.from_skeleton, [&] { return tube_surface(skeleton); });
+    const TriMesh tubes = about_file(command.from_skeleton, [&] {
+        return tube_surface(skeleton, {.open_ends = command.open_ends});
+    });
+    if (command.open_ends) {
+        // The cut ends are holes the repair fills; they are meant, not defects.
+        auto [surface, ends] = with_open_ends(command.from_skeleton, tubes, skeleton, false);
+        return {std::move(surface), skeleton, std::move(ends)};
+    }
     RepairedSurface surface = about_file(command.from_skeleton, [&] { return repair_surface(tubes); });
     for (const auto& repair : surface.repairs) log_warning(command.from_skeleton + ": tube surface repaired: " + repair);
     log_info("tube surface of " + command.from_skeleton + ": " + std::to_string(surface.mesh.points.size()) +
              " points, " + std::to_string(surface.mesh.triangles.size()) + " triangles (" +
              fixed_text(timer.seconds(), 2) + " s)");
-    return {std::move(surface), skeleton};
+    return {std::move(surface), skeleton, {}};
 }
 
 double bounding_box_diagonal(const TriMesh& surface)
@@ -148,14 +189,18 @@ int run_mesh(const MeshCommand& command)
     const bool from_skeleton = !command.from_skeleton.empty();
     RepairedSurface surface;
     std::optional<Skeleton> skeleton;
+    PipelineOptions options;
     if (from_skeleton) {
-        std::tie(surface, skeleton) = surface_from_skeleton(command);
-    } else {
+        std::tie(surface, skeleton, options.open_ends) = surface_from_skeleton(command);
+    } else if (command.skeleton.empty()) {
         surface = load_surface(command.surface);
-        if (!command.skeleton.empty()) skeleton = load_skeleton(command.skeleton).skeleton;
+    } else {
+        // Which holes stay open depends on the skeleton's leaves.
+        const TriMesh input = read_surface(command.surface);
+        skeleton = load_skeleton(command.skeleton).skeleton;
+        std::tie(surface, options.open_ends) = with_open_ends(command.surface, input, *skeleton, true);
     }
     const std::string& surface_name = from_skeleton ? command.from_skeleton : command.surface;
-    PipelineOptions options;
     options.level = command.level;
     options.use_pillow = !command.no_pillow;
     options.resolution_scaling = !command.no_resolution_scaling;
@@ -212,6 +257,12 @@ int run_mesh(const MeshCommand& command)
                            .max_distance_text = command.max_distance};
     std::cout << "wrote " << command.output << "\n"
               << quality_report_text(result.quality, gate.max_hausdorff(result.quality));
+    for (const CapStats& cap : result.caps) {
+        std::cout << cap.name << ": " << cap.n_quads << " quads, area " << fixed_text(cap.area, 4) << ", centre ("
+                  << fixed_text(cap.centre.x(), 4) << ", " << fixed_text(cap.centre.y(), 4) << ", "
+                  << fixed_text(cap.centre.z(), 4) << "), normal (" << fixed_text(cap.normal.x(), 4) << ", "
+                  << fixed_text(cap.normal.y(), 4) << ", " << fixed_text(cap.normal.z(), 4) << ")\n";
+    }
     const std::vector<std::string> failures = gate_failures(result.quality, result.mesh(), gate);
     if (failures.empty()) return exit_ok;
     std::string reason;

@@ -38,6 +38,8 @@ add_library(skelhex
   skelhex/mesh/skeleton_scale.cpp
   skelhex/mesh/surface_distance.cpp
   skelhex/mesh/surface_index.cpp
+  skelhex/mesh/open_ends.cpp
+  skelhex/mesh/plane_cut.cpp
   skelhex/mesh/surface_repair.cpp
   skelhex/mesh/triangle_bvh.cpp
   skelhex/mesh/tube_surface.cpp
@@ -67,6 +69,9 @@ add_library(skelhex
   skelhex/stages/split_along_arcs.cpp
   skelhex/stages/split_levels.cpp
   skelhex/stages/terminal_cubes.cpp
+  skelhex/stages/fit_open_ends.cpp
+  skelhex/stages/flatten_caps.cpp
+  skelhex/stages/cap_groups.cpp
   skelhex/stages/raise_worst.cpp
   skelhex/stages/untangle.cpp
   skelhex/stages/untangle_energy.cpp

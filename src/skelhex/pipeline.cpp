@@ -75,6 +75,13 @@ std::string cat(const T&... parts)
     return s.str();
 }
 
+std::vector<std::array<int, 4>> boundary_corners(const HexMesh& mesh)
+{
+    std::vector<std::array<int, 4>> corners;
+    for (const BoundaryQuad& quad : build_topology(mesh).boundary) corners.push_back(quad.corners);
+    return corners;
+}
+
 /// The untangling and the optimisation of `start`, whose points flagged `on_surface` stay on
 /// the surface and those flagged locked where they are, into r.untangled and r.optimized.
 void untangle_and_optimise(const HexMesh& start,
@@ -134,6 +141,20 @@ void mesh_from_projection(const TubularStructure& gridded,
         cat(pj.n_boundary_points, " boundary points, ", pj.n_closest_fallbacks,
             " by closest point, ", pj.n_folded_quads, " folded quads -> ", pj.n_folded_quads_left));
 
+    std::vector<int> point_cap(r.projected.mesh.points.size(), no_index);
+    if (!options.open_ends.empty()) {
+        const std::vector<std::array<int, 4>> boundary = boundary_corners(gridded.mesh);
+        FlattenedCaps flat = flatten_caps(r.projected.mesh, boundary, cap_quads(gridded.mesh, boundary, options.open_ends),
+                                          options.open_ends);
+        r.projected.mesh = std::move(flat.mesh);
+        point_cap = std::move(flat.point_cap);
+        r.flattened_caps = flat.stats;
+        const FlattenedCaps::Stats& fc = r.flattened_caps;
+        report(clock, "flat caps",
+               cat(fc.n_caps, " caps, ", fc.n_cap_points, " points (", fc.n_rim_points, " on the loops) moved up to ",
+                   fc.max_move, " radii into their planes"));
+    }
+
     r.smoothed = smooth_interior(r.projected.mesh, r.projected.is_boundary);
     report(clock, "interior smoothing", cat(r.smoothed.points.size(), " points"));
 
@@ -149,8 +170,13 @@ void mesh_from_projection(const TubularStructure& gridded,
         r.pillowed = {r.smoothed, {}, std::vector<int>(r.smoothed.points.size(), no_index)};
     }
 
-    const std::vector<bool> nothing_locked(r.pillowed.mesh.points.size(), false);
-    untangle_and_optimise(r.pillowed.mesh, nothing_locked, nothing_locked, on_surface, surface,
+    // The caps stay as flatten_caps put them: in their planes, the rims on the loops.
+    std::vector<bool> cap_locked(r.pillowed.mesh.points.size(), false);
+    for (std::size_t v = 0; v < point_cap.size(); ++v) {
+        if (point_cap[v] == no_index) continue;
+        cap_locked[options.use_pillow ? r.pillowed.point_copy[v] : static_cast<int>(v)] = true;
+    }
+    untangle_and_optimise(r.pillowed.mesh, cap_locked, cap_locked, on_surface, surface,
                           index, options, r, clock);
 }
 
@@ -183,8 +209,16 @@ void mesh_from_skeleton(const TriMesh& surface,
            cat(ps.n_nodes_before, " -> ", ps.n_nodes_after, " nodes, ", ps.n_nodes_moved_inside,
                " moved inside, ", ps.n_junctions_merged, " junctions merged, ", ps.n_twigs_removed,
                " twigs removed, ", ps.n_tips_blunted, " tips blunted"));
+    if (!options.open_ends.empty()) {
+        r.fitted_ends = fit_open_ends(r.prepared.skeleton, options.open_ends, options.open_end_fit);
+        r.prepared.skeleton = r.fitted_ends.skeleton;
+        const FittedOpenEnds::Stats& fs = r.fitted_ends.stats;
+        report(clock, "open ends",
+               cat(fs.n_met, " of ", fs.n_ends, " open ends met by a leaf, ", fs.n_nodes_removed,
+                   " nodes between them and their caps removed"));
+    }
 
-    r.coarse = build_tubular_structure(r.prepared.skeleton, options.structure);
+    r.coarse = build_tubular_structure(r.prepared.skeleton, options.structure, r.fitted_ends.flat_ends);
     const TubularStructureStats& ts = r.coarse.stats;
     report(clock, "tubular structure",
            cat(r.coarse.mesh.hexes.size(), " hexes (", ts.n_junctions,
@@ -361,9 +395,14 @@ void refine_and_mend(const HexMesh& fitted,
                fs.max_move_rel, " h, ", fs.n_short_moves, " stopped short), ", fs.n_inverted,
                " inverted, ", fs.n_damaged, " below the fitted minimum SJ"));
     const RefinedMesh& f = r.refined;
+    std::vector<int> point_cap(f.is_free.size(), no_index);
+    if (!options.open_ends.empty()) {
+        const std::vector<std::array<int, 4>> boundary = boundary_corners(f.mesh);
+        point_cap = cap_points(f.mesh.points.size(), boundary, cap_quads(f.mesh, boundary, options.open_ends));
+    }
     std::vector<bool> held(f.is_free.size()), locked(f.is_free.size());
     for (size_t v = 0; v < f.is_free.size(); ++v) {
-        locked[v] = !f.is_free[v];
+        locked[v] = !f.is_free[v] || point_cap[v] != no_index;
         held[v] = locked[v] || f.stopped_short[v];
     }
     untangle_and_optimise(f.mesh, held, locked, f.on_surface, surface, index, options, r, clock);
@@ -527,7 +566,9 @@ PipelineResult run_pipeline(const TriMesh& surface,
     r.quality = evaluate_quality(r.optimized.mesh, surface, index, options.report_distance);
     clock.done("quality", cat("min SJ ", r.quality.min_sj, ", mean SJ ", r.quality.mean_sj));
     reach_max_distance(fitted, surface, index, options, r, clock);
-    r.fields = final_fields(r, r.refined.stats.factor > 1);
+    CapGroups groups = assign_cap_groups(r.mesh(), final_fields(r, r.refined.stats.factor > 1), options.open_ends);
+    r.fields = std::move(groups.fields);
+    r.caps = std::move(groups.caps);
     return r;
 }
 

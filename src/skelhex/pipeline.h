@@ -14,10 +14,14 @@
 #include "skelhex/mesh/skeleton.h"
 #include "skelhex/mesh/tri_mesh.h"
 #include "skelhex/quality/quality_report.h"
+#include "skelhex/mesh/open_ends.h"
 #include "skelhex/stages/build_tubular_structure.h"
+#include "skelhex/stages/cap_groups.h"
 #include "skelhex/stages/choose_size.h"
 #include "skelhex/stages/detect_cones.h"
 #include "skelhex/stages/extract_skeleton.h"
+#include "skelhex/stages/fit_open_ends.h"
+#include "skelhex/stages/flatten_caps.h"
 #include "skelhex/stages/grade_structure.h"
 #include "skelhex/stages/pillow.h"
 #include "skelhex/stages/prepare_skeleton.h"
@@ -84,6 +88,13 @@ struct PipelineOptions {
     /// distance is above it, the fitted mesh is refined by larger factors, each kept when it is
     /// nearer, until the distance is within it or the next factor would exceed max_hexes.
     double max_distance = 0;
+    /// Inlets and outlets of the surface (find_open_ends), which must have been filled by
+    /// planar patches (SurfaceRepairOptions::fill_flat): each leaf that meets one ends in a
+    /// flat cap in its plane, the rim on its loop, held through the later stages, its boundary
+    /// quads a group of their own (cap_0, ... in the order of the ends). Empty: every leaf is
+    /// capped inside the surface.
+    std::vector<OpenEnd> open_ends;
+    FitOpenEndsOptions open_end_fit;
 };
 
 /// What the fidelity target (PipelineOptions::max_distance) made the pipeline do.
@@ -117,13 +128,15 @@ struct PipelineResult {
     Skeleton input_skeleton;  ///< as given, or as extracted
     bool skeleton_was_extracted = false;
     int skeleton_smoothing_rounds = 0;  ///< of the extracted paths (2 when the retry was kept)
-    PreparedSkeleton prepared;
+    PreparedSkeleton prepared;  ///< with its leaves set back from the open ends (fit_open_ends)
+    FittedOpenEnds fitted_ends;
     TubularStructure coarse;
     std::vector<Cone> cones;  ///< detected on the coarse structure (resolution scaling)
     GradingStats grading;
     TubularStructure gridded;  ///< with its layers split along the arcs for a size target
     SizeChoice size;           ///< for a size target (refinement 1 and no splits otherwise)
-    ProjectedMesh projected;
+    ProjectedMesh projected;  ///< with its caps flattened, when there are open ends
+    FlattenedCaps::Stats flattened_caps;
     HexMesh smoothed;
     PillowResult pillowed;
     UntangleResult untangled;
@@ -135,6 +148,7 @@ struct PipelineResult {
     /// Of the final mesh: each hex's scaled Jacobian, skeleton part and level, the boundary
     /// points, the boundary quads and their groups (what the writers add to the mesh).
     HexMeshFields fields;
+    std::vector<CapStats> caps;  ///< the flat caps of the final mesh, in their groups' order
     QualityReport quality;  ///< of optimized.mesh, the final mesh
     std::vector<StageReport> stages;
 

@@ -111,6 +111,21 @@ std::string pipeline_stats_json(const PipelineResult& r)
                          {"mean_sj_after", o.mean_sj_after},
                          {"rounds_kept", o.n_rounds_kept}};
     j["retries"] = r.n_retries;
+    nlohmann::json caps = nlohmann::json::array();
+    for (const CapStats& c : r.caps) {
+        caps.push_back({{"name", c.name},
+                        {"leaf", c.leaf},
+                        {"quads", c.n_quads},
+                        {"centre", {c.centre.x(), c.centre.y(), c.centre.z()}},
+                        {"normal", {c.normal.x(), c.normal.y(), c.normal.z()}},
+                        {"area", c.area},
+                        {"max_plane_distance_rel", c.max_plane_distance}});
+    }
+    j["caps"] = caps;
+    j["open_ends"] = {{"asked", r.fitted_ends.stats.n_ends},
+                      {"met_by_a_leaf", r.fitted_ends.stats.n_met},
+                      {"nodes_removed", r.fitted_ends.stats.n_nodes_removed},
+                      {"max_cap_point_move_rel", r.flattened_caps.max_move}};
     return j.dump(2) + "\n";
 }
 

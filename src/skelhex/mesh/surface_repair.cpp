@@ -166,39 +166,77 @@ void check_input(const TriMesh& mesh)
     }
 }
 
-void fill_holes(Mesh& sm, const SurfaceRepairOptions& options, std::vector<std::string>& repairs)
+std::vector<Vec3> loop_points(const Mesh& sm, const std::vector<int>& loop)
+{
+    std::vector<Vec3> points;
+    points.reserve(loop.size());
+    for (int v : loop) {
+        const Point& p = sm.point(Mesh::Vertex_index(static_cast<Mesh::size_type>(v)));
+        points.emplace_back(p.x(), p.y(), p.z());
+    }
+    return points;
+}
+
+/// Fills every hole of `sm`, recording each in `holes` by the indices that the repaired mesh
+/// will have (sm holds no garbage, and filling removes nothing).
+void fill_holes(Mesh& sm,
+                const SurfaceRepairOptions& options,
+                std::vector<std::string>& repairs,
+                std::vector<FilledHole>& holes)
 {
     std::vector<Mesh::Halfedge_index> cycles;
     CGAL::Polygon_mesh_processing::extract_boundary_cycles(sm, std::back_inserter(cycles));
     if (cycles.empty()) return;
+    SKH_ASSERT(!sm.has_garbage());
     std::vector<int> sizes;
+    std::vector<std::vector<int>> loops;
     for (Mesh::Halfedge_index h : cycles) {
-        int n = 0;
-        for (Mesh::Halfedge_index g : CGAL::halfedges_around_face(h, sm)) {
-            (void)g;
-            ++n;
-        }
-        sizes.push_back(n);
+        std::vector<int> loop;
+        for (Mesh::Halfedge_index g : CGAL::halfedges_around_face(h, sm))
+            loop.push_back(static_cast<int>(sm.target(g).idx()));
+        sizes.push_back(static_cast<int>(loop.size()));
+        loops.push_back(std::move(loop));
     }
-    const int largest = *std::max_element(sizes.begin(), sizes.end());
-    if (static_cast<int>(cycles.size()) > options.max_holes || largest > options.max_hole_edges) {
-        throw InputError("surface is not closed: " + std::to_string(cycles.size()) +
+    // Holes filled flat are open ends, not defects: the limits are for the others.
+    std::vector<bool> flat(cycles.size(), false);
+    int n_flat = 0, n_faired = 0, largest = 0;
+    for (std::size_t i = 0; i < cycles.size(); ++i) {
+        flat[i] = options.fill_flat && options.fill_flat(loop_points(sm, loops[i]));
+        n_flat += flat[i];
+        if (flat[i]) continue;
+        ++n_faired;
+        largest = std::max(largest, sizes[i]);
+    }
+    if (n_faired > options.max_holes || largest > options.max_hole_edges) {
+        throw InputError("surface is not closed: " + std::to_string(n_faired) +
                          " holes, largest has " + std::to_string(largest) +
                          " boundary edges (at most " + std::to_string(options.max_holes) +
                          " holes of up to " + std::to_string(options.max_hole_edges) +
                          " edges are filled)");
     }
-    for (Mesh::Halfedge_index h : cycles) {
+    for (std::size_t i = 0; i < cycles.size(); ++i) {
+        FilledHole hole;
+        hole.loop = loops[i];
+        hole.flat = flat[i];
         std::vector<Mesh::Face_index> faces;
         std::vector<Mesh::Vertex_index> vertices;
-        CGAL::Polygon_mesh_processing::triangulate_refine_and_fair_hole(
-            sm, h, std::back_inserter(faces), std::back_inserter(vertices));
+        if (hole.flat) {
+            // Refining inserts points on the triangles of the loop's triangulation only, so a
+            // planar loop gives a planar patch.
+            CGAL::Polygon_mesh_processing::triangulate_and_refine_hole(
+                sm, cycles[i], std::back_inserter(faces), std::back_inserter(vertices));
+        } else {
+            CGAL::Polygon_mesh_processing::triangulate_refine_and_fair_hole(
+                sm, cycles[i], std::back_inserter(faces), std::back_inserter(vertices));
+        }
+        for (Mesh::Face_index f : faces) hole.patch.push_back(static_cast<int>(f.idx()));
+        holes.push_back(std::move(hole));
     }
     std::sort(sizes.begin(), sizes.end());
     std::string list;
     for (int n : sizes) list += (list.empty() ? "" : ", ") + std::to_string(n);
     repairs.push_back(counted(cycles.size(), "hole", "holes") + " filled (boundary edges: " + list +
-                      ")");
+                      ")" + (n_flat > 0 ? ", " + std::to_string(n_flat) + " of them flat" : ""));
 }
 
 TriMesh to_tri_mesh(Mesh& sm)
@@ -601,7 +639,7 @@ RepairedSurface repair_surface(const TriMesh& mesh, const SurfaceRepairOptions& 
     if (sm.is_empty()) throw InputError("surface has no non-degenerate triangle");
 
     remove_cut_off_pieces(sm, repairs);
-    fill_holes(sm, options, repairs);
+    fill_holes(sm, options, repairs, result.holes);
     if (!CGAL::is_closed(sm)) throw InputError("surface repair failed: a hole could not be filled");
     if (!PMP::is_outward_oriented(sm)) {
         PMP::reverse_face_orientations(sm);

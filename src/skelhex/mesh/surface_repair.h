@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,18 @@ struct SurfaceRepairOptions {
     int max_hole_edges = 100;        ///< largest hole (in boundary edges) that is filled
     int max_holes = 10;              ///< most holes that are filled
     int max_nonmanifold_edges = 20;  ///< most non-manifold edges that are split apart
+    /// Told the points of a hole's boundary loop, in order: true fills that hole with a planar
+    /// patch (triangulated and refined, not faired), as the flat cap of an open end; unset or
+    /// false, with a faired patch that follows the curvature around it. Holes filled flat do
+    /// not count toward max_holes and max_hole_edges.
+    std::function<bool(const std::vector<Vec3>& loop)> fill_flat;
+};
+
+/// A hole of the input that the repair filled.
+struct FilledHole {
+    std::vector<int> loop;   ///< its boundary, points of the repaired mesh in order
+    std::vector<int> patch;  ///< the triangles of the repaired mesh that fill it
+    bool flat = false;       ///< filled by a planar patch (SurfaceRepairOptions::fill_flat)
 };
 
 /// A closed, manifold, consistently and outward oriented surface of one component, and the
@@ -39,6 +52,7 @@ struct RepairedSurface {
     TriMesh mesh;
     SurfaceDefects defects;            ///< as found in the input
     std::vector<std::string> repairs;  ///< one line per repair, for the log
+    std::vector<FilledHole> holes;     ///< in the order CGAL finds their boundary cycles
 };
 
 /// Mends small defects with CGAL's polygon mesh processing (drops degenerate triangles and

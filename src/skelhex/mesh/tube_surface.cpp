@@ -19,6 +19,7 @@
 #include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 
 #include "skelhex/core/error.h"
+#include "skelhex/mesh/plane_cut.h"
 #include "skelhex/mesh/skeleton_arcs.h"
 
 namespace skelhex {
@@ -498,7 +499,8 @@ TriMesh tube_surface(const Skeleton& skeleton, const TubeSurfaceOptions& options
         marcher.cube(i, j, k);
     }
     TriMesh mesh = marcher.take();
-    return options.max_edge_ratio > 0 ? coarsened(mesh, marcher.take_radii(), options.max_edge_ratio) : mesh;
+    if (options.max_edge_ratio > 0) mesh = coarsened(mesh, marcher.take_radii(), options.max_edge_ratio);
+    return options.open_ends ? cut_at_planes(mesh, leaf_planes(s)) : mesh;
 }
 
 }  // namespace skelhex

@@ -27,6 +27,10 @@ struct TubeSurfaceOptions {
     /// Most grid points the narrow band may hold; more is an InputError (radii too disparate
     /// for one grid).
     std::int64_t max_grid_points = 40'000'000;
+    /// Cut flat at every leaf instead of capped by its sphere: by the plane through the leaf
+    /// normal to the branch (leaf_planes), which leaves the surface open there, its boundary
+    /// loops in those planes, for meshing with open ends.
+    bool open_ends = false;
 };
 
 /// The skeleton with every unknown radius (not positive or not finite) replaced by the

@@ -546,7 +546,9 @@ TubularStructure glue_contact_junctions(const TubularStructure& coarse,
 
 }  // namespace
 
-TubularStructure build_tubular_structure(const Skeleton& skeleton, const TubularStructureOptions& options)
+TubularStructure build_tubular_structure(const Skeleton& skeleton,
+                                         const TubularStructureOptions& options,
+                                         const std::vector<FlatEnd>& flat_ends)
 {
     if (skeleton.points.size() < 2 || skeleton.edges.empty()) {
         throw InputError("the skeleton needs at least one edge to build a tubular structure");
@@ -557,7 +559,7 @@ TubularStructure build_tubular_structure(const Skeleton& skeleton, const Tubular
         }
     }
     Builder builder(skeleton, options);
-    TubularStructure structure = add_terminal_cubes(builder.build(), skeleton);
+    TubularStructure structure = add_terminal_cubes(builder.build(), skeleton, flat_ends);
     if (!builder.contact_ends().empty()) {
         structure = glue_contact_junctions(structure, skeleton, builder.contact_junctions(), builder.contact_ends());
     }

@@ -55,8 +55,17 @@ struct TubularStructure {
     int level = 0;  ///< 2x2x2 splits applied, as in every label: 1 when a junction uses the fallback
 };
 
-/// Builds the coarse structure. The skeleton must be connected, with positive radii.
+/// A leaf whose terminal cube ends in a plane (an open end) instead of inside its sphere.
+struct FlatEnd {
+    int leaf = no_index;          ///< skeleton node
+    Vec3 centre = Vec3::Zero();   ///< a point of the plane, ahead of the leaf
+    Vec3 normal = Vec3::UnitZ();  ///< unit, away from the leaf
+};
+
+/// Builds the coarse structure. The skeleton must be connected, with positive radii. The
+/// terminal cubes of `flat_ends`' leaves end in their planes (add_terminal_cubes).
 TubularStructure build_tubular_structure(const Skeleton& skeleton,
-                                         const TubularStructureOptions& options = {});
+                                         const TubularStructureOptions& options = {},
+                                         const std::vector<FlatEnd>& flat_ends = {});
 
 }  // namespace skelhex

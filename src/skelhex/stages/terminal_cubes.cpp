@@ -3,6 +3,7 @@
 #include "skelhex/stages/terminal_cubes.h"
 
 #include <array>
+#include <vector>
 
 namespace skelhex {
 namespace {
@@ -14,8 +15,12 @@ constexpr double cap_scale = 0.5;
 
 }  // namespace
 
-TubularStructure add_terminal_cubes(TubularStructure structure, const Skeleton& skeleton)
+TubularStructure add_terminal_cubes(TubularStructure structure,
+                                    const Skeleton& skeleton,
+                                    const std::vector<FlatEnd>& flat_ends)
 {
+    std::vector<const FlatEnd*> flat_end_of(skeleton.points.size(), nullptr);
+    for (const FlatEnd& end : flat_ends) flat_end_of[end.leaf] = &end;
     const std::vector<int> valence = skeleton_valences(skeleton);
     // The leaf-end hex of every arc: (arc, slab) -> hex, only for slab 0 and the last slab.
     std::vector<int> first_hex(structure.arcs.size(), no_index), last_hex(structure.arcs.size(), no_index);
@@ -32,6 +37,16 @@ TubularStructure add_terminal_cubes(TubularStructure structure, const Skeleton& 
         const Vec3 ahead = (p - skeleton.points[inner]).normalized();
         const double r = skeleton.radii[leaf];
         std::array<int, 4> cap;
+        if (const FlatEnd* end = flat_end_of[leaf]) {
+            const Vec3 origin = end->centre - 0.5 * (end->centre - p).dot(end->normal) * end->normal;
+            for (int j = 0; j < 4; ++j) {
+                const Vec3& s = mesh.points[section[j]];
+                mesh.points.push_back(s + (end->centre - s).dot(end->normal) * end->normal);
+                structure.point_origin.push_back(origin);
+                cap[j] = static_cast<int>(mesh.points.size()) - 1;
+            }
+            return cap;
+        }
         for (int j = 0; j < 4; ++j) {
             mesh.points.push_back(p + cap_offset * r * ahead + cap_scale * (mesh.points[section[j]] - p));
             structure.point_origin.push_back(p);

@@ -12,6 +12,13 @@ namespace skelhex {
 /// well inside the leaf's maximal sphere. Its points are projected from the leaf, so the
 /// cap reaches the tip of the limb instead of leaving it uncovered. The cube beyond the first
 /// node of an arc has slab -1, the one beyond the last node (node m) has slab m.
-TubularStructure add_terminal_cubes(TubularStructure structure, const Skeleton& skeleton);
+///
+/// The cube of a leaf in `flat_ends` is a prism instead: its far quad is the leaf section moved
+/// along the plane's normal into the plane, the cap of an open end. Its far points are
+/// projected from the plane's centre, half-way back to the leaf, so that the rays of its sides
+/// run across the tube and meet the wall before the plane.
+TubularStructure add_terminal_cubes(TubularStructure structure,
+                                    const Skeleton& skeleton,
+                                    const std::vector<FlatEnd>& flat_ends = {});
 
 }  // namespace skelhex

@@ -1,0 +1,44 @@
+// Copyright (c) 2026 the skelhex authors
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <vector>
+
+#include "skelhex/mesh/open_ends.h"
+#include "skelhex/mesh/skeleton.h"
+#include "skelhex/stages/build_tubular_structure.h"
+
+namespace skelhex {
+
+struct FitOpenEndsOptions {
+    /// The leaf is set back this many cap radii behind the cap's plane, on the line through the
+    /// cap's centre along its normal: the length of the terminal prism.
+    double setback = 1.0;
+    /// and the node before it at least this many cap radii farther back.
+    double min_last_slab = 0.5;
+    /// A leaf meets an open end when it lies within this many cap radii of the cap's centre.
+    double max_leaf_distance = 1.5;
+};
+
+struct FittedOpenEnds {
+    Skeleton skeleton;  ///< the nodes between each cap and its set-back leaf removed
+    /// One per open end met by a leaf, in the order of the ends: the leaf and its cap's plane.
+    std::vector<FlatEnd> flat_ends;
+    std::vector<int> end_of_flat_end;  ///< per flat end, its index into the open ends
+    struct Stats {
+        int n_ends = 0;           ///< open ends asked
+        int n_met = 0;            ///< met by a leaf
+        int n_nodes_removed = 0;  ///< between the caps and their leaves
+    } stats;
+};
+
+/// The prepared skeleton's leaves at the open ends moved where the terminal prism of each can
+/// end in its cap's plane: every node of the leaf's branch less than setback + min_last_slab
+/// cap radii behind the plane goes, and the leaf is put back at setback radii behind the
+/// centre (nearer, half the depth of the branch's first junction, when the branch is that
+/// short), with the radius of the node before it. An end that no leaf meets stays unmet.
+FittedOpenEnds fit_open_ends(const Skeleton& prepared,
+                             const std::vector<OpenEnd>& ends,
+                             const FitOpenEndsOptions& options = {});
+
+}  // namespace skelhex

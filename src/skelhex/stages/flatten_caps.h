@@ -1,0 +1,54 @@
+// Copyright (c) 2026 the skelhex authors
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "skelhex/mesh/hex_mesh.h"
+#include "skelhex/mesh/open_ends.h"
+
+namespace skelhex {
+
+/// Per boundary quad, the open end whose cap it is, or no_index: a quad is on a cap when its
+/// four corners lie in the end's plane, within `tolerance` times its radius, and within two
+/// radii of its centre. The cap points of a mesh stay in their planes from the structure on
+/// (flatten_caps puts them there exactly and the later stages hold them), so this tells the
+/// caps of the structure, of the fitted mesh and of its refinements alike.
+std::vector<int> cap_quads(const HexMesh& mesh,
+                           const std::vector<std::array<int, 4>>& boundary,
+                           const std::vector<OpenEnd>& ends,
+                           double tolerance = 1e-6);
+
+/// Per point, the open end whose cap quads it is a corner of, or no_index.
+std::vector<int> cap_points(std::size_t n_points,
+                            const std::vector<std::array<int, 4>>& boundary,
+                            const std::vector<int>& quad_cap);
+
+struct FlattenCapsOptions {
+    int smoothing_iterations = 500;  ///< of the cap's inner points, in its plane
+};
+
+struct FlattenedCaps {
+    HexMesh mesh;
+    std::vector<int> point_cap;  ///< per point, as cap_points
+    struct Stats {
+        int n_caps = 0;         ///< ends with cap quads
+        int n_rim_points = 0;   ///< on the loops
+        int n_cap_points = 0;   ///< rim points included
+        double max_move = 0;    ///< of a cap point, in radii of its end
+    } stats;
+};
+
+/// The cap points of a projected mesh put exactly into their ends' planes: the rim (the edges
+/// of a cap that only one cap quad has) onto the loop, evenly by angle around the centre in the
+/// points' cyclic order, the others where a Laplacian of the cap's quads in the plane puts
+/// them, the rim held. `quad_cap` is cap_quads of the structure the mesh was projected from;
+/// the boundary's quads are those of `mesh`. The other points are not moved.
+FlattenedCaps flatten_caps(const HexMesh& mesh,
+                           const std::vector<std::array<int, 4>>& boundary,
+                           const std::vector<int>& quad_cap,
+                           const std::vector<OpenEnd>& ends,
+                           const FlattenCapsOptions& options = {});
+
+}  // namespace skelhex
