@@ -207,3 +207,16 @@ add_test(NAME vessels.vmtk_surface_with_centerlines
           ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71_centerlines.vtp 0
           ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71.vtp)
 set_tests_properties(vessels.vmtk_surface_with_centerlines PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "models;vessels")
+# Open ends: the VMTK surface's inlet and outlets, and an SWC tree's tubes cut open at its
+# leaves, end in flat caps in their loops' planes, named groups of the .msh (check_open_ends.py).
+add_test(NAME vessels.open_ends_vmtk
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_open_ends.py $<TARGET_FILE:skelhex_cli>
+          ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/open_ends
+          ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71.vtp
+          ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71_centerlines.vtp)
+set_tests_properties(vessels.open_ends_vmtk PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "python;vessels")
+add_test(NAME vessels.open_ends_from_skeleton_ICA
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_open_ends.py $<TARGET_FILE:skelhex_cli>
+          ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/open_ends
+          --from-skeleton ${PROJECT_SOURCE_DIR}/../shared/data/vessels/example_centerline_ICA.swc)
+set_tests_properties(vessels.open_ends_from_skeleton_ICA PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "models;vessels")

@@ -35,15 +35,25 @@ std::vector<int> branch_from(int leaf,
     return path;
 }
 
-int nearest_leaf(const Skeleton& s, const std::vector<std::vector<int>>& adjacency, const Vec3& p,
-                 const std::vector<bool>& taken)
+/// The leaf nearest the end's centre among those in the cylinder behind its cap that the
+/// options allow.
+int leaf_meeting(const Skeleton& s,
+                 const std::vector<std::vector<int>>& adjacency,
+                 const OpenEnd& end,
+                 const std::vector<bool>& taken,
+                 const FitOpenEndsOptions& options)
 {
     int best = no_index;
     double nearest = std::numeric_limits<double>::infinity();
     for (int v = 0; v < static_cast<int>(s.points.size()); ++v) {
         if (adjacency[v].size() != 1 || taken[v]) continue;
-        const double d = (s.points[v] - p).norm();
-        if (d < nearest) nearest = d, best = v;
+        const Vec3 d = end.centre - s.points[v];
+        const double depth = d.dot(end.normal);
+        const double offset = (d - depth * end.normal).norm();
+        if (depth < -0.25 * end.radius || depth > options.max_leaf_depth * end.radius ||
+            offset > options.max_leaf_offset * end.radius)
+            continue;
+        if (d.norm() < nearest) nearest = d.norm(), best = v;
     }
     return best;
 }
@@ -66,9 +76,8 @@ FittedOpenEnds fit_open_ends(const Skeleton& prepared, const std::vector<OpenEnd
     std::vector<NewLeaf> new_leaves;
     for (int e = 0; e < static_cast<int>(ends.size()); ++e) {
         const OpenEnd& end = ends[e];
-        const int leaf = nearest_leaf(prepared, adjacency, end.centre, taken);
-        if (leaf == no_index || (prepared.points[leaf] - end.centre).norm() > options.max_leaf_distance * end.radius)
-            continue;
+        const int leaf = leaf_meeting(prepared, adjacency, end, taken, options);
+        if (leaf == no_index) continue;
         const std::vector<int> branch = branch_from(leaf, adjacency, removed, pinned);
         if (branch.size() < 2) continue;
         auto depth = [&](int v) { return (end.centre - prepared.points[v]).dot(end.normal); };

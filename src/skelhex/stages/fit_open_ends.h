@@ -16,8 +16,13 @@ struct FitOpenEndsOptions {
     double setback = 1.0;
     /// and the node before it at least this many cap radii farther back.
     double min_last_slab = 0.5;
-    /// A leaf meets an open end when it lies within this many cap radii of the cap's centre.
-    double max_leaf_distance = 1.5;
+    /// A leaf meets an open end when it lies behind the cap's plane by at most max_leaf_depth
+    /// cap radii (or ahead of it by a quarter radius), within max_leaf_offset radii of the
+    /// line through the centre along the normal: the preparation shortens a branch that ends
+    /// at a flat cap, whose nodes near it have small spheres (the internal-carotid tree's
+    /// thinnest leaf comes out 4 radii behind its cap).
+    double max_leaf_depth = 6.0;
+    double max_leaf_offset = 1.5;
 };
 
 struct FittedOpenEnds {
