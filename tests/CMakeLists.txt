@@ -31,6 +31,7 @@ add_executable(skelhex_tests
   prepare_skeleton_test.cpp
   progress_line_test.cpp
   ${PROJECT_SOURCE_DIR}/app/progress_line.cpp
+  open_ends_test.cpp
   surface_repair_test.cpp
   tri_mesh_io_test.cpp
   triangle_bvh_test.cpp
