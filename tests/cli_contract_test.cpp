@@ -78,6 +78,7 @@ TEST(CliContract, every_path_ends_with_the_readmes_exit_code_and_a_one_line_mess
         {"mesh" + o, 1, error + "SURFACE (or --from-skeleton SKELETON) is required"},
         {"mesh --from-skeleton " + skeleton + " " + surface + o, 1, error + "--from-skeleton: takes the place of SURFACE"},
         {"mesh " + surface + o + " --surface-out " + test::quoted(dir / "s.obj"), 1, error + "--surface-out: needs --from-skeleton"},
+        {"mesh " + surface + o + " --open-ends", 1, error + "--open-ends: needs --from-skeleton"},
         {"mesh " + surface, 1, error + "--output is required"},
         {"quality --no-such-flag " + surface, 1, error},
         {"mesh " + surface + o + " --samples 0", 1, error + "--samples: Value 0 not in range 1 to"},

@@ -394,12 +394,16 @@ void refine_and_mend(const HexMesh& fitted,
                " hexes, ", fs.n_moved_points, " boundary points moved onto the surface (up to ",
                fs.max_move_rel, " h, ", fs.n_short_moves, " stopped short), ", fs.n_inverted,
                " inverted, ", fs.n_damaged, " below the fitted minimum SJ"));
-    const RefinedMesh& f = r.refined;
-    std::vector<int> point_cap(f.is_free.size(), no_index);
+    std::vector<int> point_cap(r.refined.is_free.size(), no_index);
     if (!options.open_ends.empty()) {
-        const std::vector<std::array<int, 4>> boundary = boundary_corners(f.mesh);
-        point_cap = cap_points(f.mesh.points.size(), boundary, cap_quads(f.mesh, boundary, options.open_ends));
+        // The new cap points went onto the surface's patch, within the loop's own flatness of
+        // the plane: back into it, and held.
+        const std::vector<std::array<int, 4>> boundary = boundary_corners(r.refined.mesh);
+        point_cap = cap_points(r.refined.mesh.points.size(), boundary,
+                               cap_quads(r.refined.mesh, boundary, options.open_ends));
+        r.refined.mesh = onto_cap_planes(std::move(r.refined.mesh), point_cap, options.open_ends);
     }
+    const RefinedMesh& f = r.refined;
     std::vector<bool> held(f.is_free.size()), locked(f.is_free.size());
     for (size_t v = 0; v < f.is_free.size(); ++v) {
         locked[v] = !f.is_free[v] || point_cap[v] != no_index;

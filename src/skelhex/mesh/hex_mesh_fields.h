@@ -41,7 +41,7 @@ struct HexMeshFields {
     std::vector<bool> on_boundary;        ///< per point: a corner of a boundary quad
     std::vector<BoundaryFace> boundary;
     /// Boundary group id -> name; the group names are also the .msh physical names and the
-    /// Abaqus set names. Only "wall" today; caps of open vessels would add "cap_0", ...
+    /// Abaqus set names: "wall", then "cap_0", ... for the flat caps of open ends.
     std::vector<std::string> group_names;
 };
 

@@ -69,7 +69,8 @@ std::vector<int> cap_quads(const HexMesh& mesh,
             const OpenEnd& end = ends[e];
             const bool on = std::all_of(boundary[q].begin(), boundary[q].end(), [&](int c) {
                 const Vec3 d = mesh.points[c] - end.centre;
-                return std::abs(d.dot(end.normal)) <= tolerance * end.radius && d.norm() <= 2 * end.radius;
+                return std::abs(d.dot(end.normal)) <= tolerance * end.radius + 2 * end.flatness &&
+                       d.norm() <= 2 * end.radius;
             });
             if (on) cap[q] = e;
         }
@@ -87,6 +88,16 @@ std::vector<int> cap_points(std::size_t n_points,
         for (int c : boundary[q]) cap[c] = quad_cap[q];
     }
     return cap;
+}
+
+HexMesh onto_cap_planes(HexMesh mesh, const std::vector<int>& point_cap, const std::vector<OpenEnd>& ends)
+{
+    for (std::size_t v = 0; v < point_cap.size(); ++v) {
+        if (point_cap[v] == no_index) continue;
+        const OpenEnd& end = ends[point_cap[v]];
+        mesh.points[v] -= (mesh.points[v] - end.centre).dot(end.normal) * end.normal;
+    }
+    return mesh;
 }
 
 FlattenedCaps flatten_caps(const HexMesh& mesh,

@@ -11,8 +11,9 @@
 namespace skelhex {
 
 /// Per boundary quad, the open end whose cap it is, or no_index: a quad is on a cap when its
-/// four corners lie in the end's plane, within `tolerance` times its radius, and within two
-/// radii of its centre. The cap points of a mesh stay in their planes from the structure on
+/// four corners lie in the end's plane, within `tolerance` times its radius plus twice the
+/// loop's own distance from it (OpenEnd::flatness: where a refinement put new cap points on the
+/// surface's patch), and within two radii of its centre. The cap points of a mesh stay in their planes from the structure on
 /// (flatten_caps puts them there exactly and the later stages hold them), so this tells the
 /// caps of the structure, of the fitted mesh and of its refinements alike.
 std::vector<int> cap_quads(const HexMesh& mesh,
@@ -24,6 +25,9 @@ std::vector<int> cap_quads(const HexMesh& mesh,
 std::vector<int> cap_points(std::size_t n_points,
                             const std::vector<std::array<int, 4>>& boundary,
                             const std::vector<int>& quad_cap);
+
+/// The points of `point_cap` (cap_points) moved along their end's normal into its plane.
+HexMesh onto_cap_planes(HexMesh mesh, const std::vector<int>& point_cap, const std::vector<OpenEnd>& ends);
 
 struct FlattenCapsOptions {
     int smoothing_iterations = 500;  ///< of the cap's inner points, in its plane
