@@ -122,6 +122,22 @@ TEST(OpenEnds, an_open_cylinder_ends_in_two_flat_caps_named_cap_0_and_cap_1)
     EXPECT_LT(r.caps[0].max_plane_distance, 0.01);
 }
 
+TEST(OpenEnds, the_caps_of_a_refined_mesh_stay_in_their_planes)
+{
+    const test::Example cylinder = open_cylinder();
+    const RepairedSurface surface = repaired_with_open_ends(cylinder.surface, cylinder.skeleton);
+    PipelineOptions options;
+    options.open_ends = find_open_ends(surface, cylinder.skeleton);
+    options.level = 3;
+    const PipelineResult r = run_pipeline(surface.mesh, cylinder.skeleton, options);
+    ASSERT_EQ(r.caps.size(), 2u);
+    EXPECT_EQ(r.caps[0].n_quads, 64);  // 4 x 4 at level 2, each quad split in 4
+    EXPECT_EQ(r.caps[0].n_quads, r.caps[1].n_quads);
+    EXPECT_LT(r.caps[0].max_plane_distance, 1e-9);
+    EXPECT_LT(r.caps[1].max_plane_distance, 1e-9);
+    EXPECT_GT(r.quality.min_sj, 0.2);
+}
+
 TEST(OpenEnds, a_small_hole_away_from_the_leaves_is_filled_faired_and_is_no_cap)
 {
     test::Example cylinder = open_cylinder();
