@@ -96,7 +96,7 @@ TEST(OpenEnds, an_open_cylinder_ends_in_two_flat_caps_named_cap_0_and_cap_1)
     options.open_ends = find_open_ends(surface, cylinder.skeleton);
     const PipelineResult r = run_pipeline(surface.mesh, cylinder.skeleton, options);
     const HexMesh& mesh = r.mesh();
-    EXPECT_GT(r.quality.min_sj, 0.2);
+    EXPECT_GT(r.quality.min_sj, 0.6);  // the O-grid cap: .69
     ASSERT_EQ(r.fields.group_names, (std::vector<std::string>{"wall", "cap_0", "cap_1"}));
     ASSERT_EQ(r.caps.size(), 2u);
     std::vector<int> n_faces(3, 0);
@@ -131,11 +131,11 @@ TEST(OpenEnds, the_caps_of_a_refined_mesh_stay_in_their_planes)
     options.level = 3;
     const PipelineResult r = run_pipeline(surface.mesh, cylinder.skeleton, options);
     ASSERT_EQ(r.caps.size(), 2u);
-    EXPECT_EQ(r.caps[0].n_quads, 64);  // 4 x 4 at level 2, each quad split in 4
+    EXPECT_EQ(r.caps[0].n_quads, 128);  // 4 x 4 and the ring of 16 at level 2, each split in 4
     EXPECT_EQ(r.caps[0].n_quads, r.caps[1].n_quads);
     EXPECT_LT(r.caps[0].max_plane_distance, 1e-9);
     EXPECT_LT(r.caps[1].max_plane_distance, 1e-9);
-    EXPECT_GT(r.quality.min_sj, 0.2);
+    EXPECT_GT(r.quality.min_sj, 0.6);  // the O-grid cap: .69
 }
 
 TEST(OpenEnds, a_small_hole_away_from_the_leaves_is_filled_faired_and_is_no_cap)

@@ -144,7 +144,7 @@ void mesh_from_projection(const TubularStructure& gridded,
     std::vector<int> point_cap(r.projected.mesh.points.size(), no_index);
     if (!options.open_ends.empty()) {
         const std::vector<std::array<int, 4>> boundary = boundary_corners(gridded.mesh);
-        FlattenedCaps flat = flatten_caps(r.projected.mesh, boundary, cap_quads(gridded.mesh, boundary, options.open_ends),
+        FlattenedCaps flat = flatten_caps(r.projected.mesh, boundary, structure_cap_quads(gridded.mesh, boundary, options.open_ends),
                                           options.open_ends);
         r.projected.mesh = std::move(flat.mesh);
         point_cap = std::move(flat.point_cap);

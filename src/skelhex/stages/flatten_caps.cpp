@@ -78,6 +78,22 @@ std::vector<int> cap_quads(const HexMesh& mesh,
     return cap;
 }
 
+std::vector<int> structure_cap_quads(const HexMesh& structure,
+                                     const std::vector<std::array<int, 4>>& boundary,
+                                     const std::vector<OpenEnd>& ends)
+{
+    std::vector<int> cap = cap_quads(structure, boundary, ends);
+    const std::vector<int> far_face = cap_points(structure.points.size(), boundary, cap);
+    for (std::size_t q = 0; q < boundary.size(); ++q) {
+        if (cap[q] != no_index) continue;
+        for (int k = 0; k < 4; ++k) {
+            const int a = far_face[boundary[q][k]], b = far_face[boundary[q][(k + 1) % 4]];
+            if (a != no_index && a == b) cap[q] = a;
+        }
+    }
+    return cap;
+}
+
 std::vector<int> cap_points(std::size_t n_points,
                             const std::vector<std::array<int, 4>>& boundary,
                             const std::vector<int>& quad_cap)

@@ -21,6 +21,16 @@ std::vector<int> cap_quads(const HexMesh& mesh,
                            const std::vector<OpenEnd>& ends,
                            double tolerance = 1e-6);
 
+/// The cap quads of a structure whose terminal prisms end in the caps' planes: the prisms' far
+/// faces (cap_quads) and the ring of side quads around each, which share an edge with it. The
+/// cap is then an O-grid: its rim is the ring's outer edge, so that no cap quad has two edges on
+/// the rim (a far face alone would have, at its four corners, an angle of 157.5 degrees in the
+/// plane at level 2); the ring's hexes, folded into the plane, are freed by the pillow layer
+/// as the corner hexes of every tube section are.
+std::vector<int> structure_cap_quads(const HexMesh& structure,
+                                     const std::vector<std::array<int, 4>>& boundary,
+                                     const std::vector<OpenEnd>& ends);
+
 /// Per point, the open end whose cap quads it is a corner of, or no_index.
 std::vector<int> cap_points(std::size_t n_points,
                             const std::vector<std::array<int, 4>>& boundary,
