@@ -108,10 +108,14 @@ std::pair<RepairedSurface, std::vector<OpenEnd>> with_open_ends(const std::strin
     std::vector<OpenEnd> ends = find_open_ends(surface, skeleton);
     std::string leaves;
     for (const OpenEnd& end : ends) leaves += (leaves.empty() ? "" : ", ") + std::to_string(end.leaf);
+    const std::string holes = surface.holes.empty()
+                                  ? ""
+                                  : ", " + std::to_string(ends.size()) + " of " + std::to_string(surface.holes.size()) +
+                                        " holes end a skeleton branch and stay open as flat caps" +
+                                        (ends.empty() ? "" : " (leaves " + leaves + ")");
     log_info("surface " + path + ": " + std::to_string(surface.mesh.points.size()) + " points, " +
-             std::to_string(surface.mesh.triangles.size()) + " triangles, " + std::to_string(ends.size()) + " of " +
-             std::to_string(surface.holes.size()) + " holes end a skeleton branch and stay open as flat caps" +
-             (ends.empty() ? "" : " (leaves " + leaves + ")") + " (" + fixed_text(timer.seconds(), 2) + " s)");
+             std::to_string(surface.mesh.triangles.size()) + " triangles" + holes + " (" + fixed_text(timer.seconds(), 2) +
+             " s)");
     return {std::move(surface), std::move(ends)};
 }
 

@@ -212,6 +212,26 @@ TEST(PlaneCut, an_open_ended_tube_surface_of_a_y_has_three_flat_loops_at_its_lea
     EXPECT_GT(ends[1].normal.dot(Vec3(1, 0, 1).normalized()), 0.999);
 }
 
+TEST(OpenEnds, a_y_cut_open_at_its_three_leaves_is_meshed_with_three_flat_caps)
+{
+    const Skeleton y = y_skeleton();
+    const RepairedSurface surface = repaired_with_open_ends(tube_surface(y, {.open_ends = true}), y);
+    PipelineOptions options;
+    options.open_ends = find_open_ends(surface, y);
+    const PipelineResult r = run_pipeline(surface.mesh, y, options);
+    EXPECT_EQ(r.quality.n_inverted, 0);
+    EXPECT_GT(r.quality.min_sj, 0.3);
+    ASSERT_EQ(r.fields.group_names, (std::vector<std::string>{"wall", "cap_0", "cap_1", "cap_2"}));
+    ASSERT_EQ(r.caps.size(), 3u);
+    const std::vector<int> leaves{0, 5, 7};
+    for (std::size_t i = 0; i < r.caps.size(); ++i) {
+        const double radius = y.radii[leaves[i]];
+        EXPECT_LT(r.caps[i].max_plane_distance, 0.01);
+        EXPECT_LT((r.caps[i].centre - y.points[leaves[i]]).norm(), 0.1 * radius);
+        EXPECT_GT(r.caps[i].normal.dot(options.open_ends[i].normal), 0.9999);
+    }
+}
+
 TEST(FitOpenEnds, sets_each_leaf_back_a_radius_behind_its_cap_on_the_caps_axis)
 {
     const test::Example cylinder = open_cylinder();
