@@ -251,5 +251,18 @@ TEST(FitOpenEnds, sets_each_leaf_back_a_radius_behind_its_cap_on_the_caps_axis)
     EXPECT_EQ(skeleton_components(fitted.skeleton), 1);
 }
 
+TEST(FitOpenEnds, a_leaf_on_its_cap_is_moved_a_quarter_radius_behind_it_before_the_preparation)
+{
+    const test::Example cylinder = open_cylinder();
+    OpenEnd top = fit_loop_plane({Vec3(1, 0, length), Vec3(0, 1, length), Vec3(-1, 0, length), Vec3(0, -1, length)},
+                                 Vec3::UnitZ());
+    top.leaf = 24;
+    const Skeleton inset = inset_open_end_leaves(cylinder.skeleton, {top});
+    EXPECT_NEAR((inset.points[24] - Vec3(0, 0, length - 0.25)).norm(), 0, 1e-12);
+    EXPECT_EQ(inset.points[0], cylinder.skeleton.points[0]);
+    top.leaf = 12;  // not a leaf: left alone
+    EXPECT_EQ(inset_open_end_leaves(cylinder.skeleton, {top}).points, cylinder.skeleton.points);
+}
+
 }  // namespace
 }  // namespace skelhex

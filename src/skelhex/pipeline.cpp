@@ -173,8 +173,8 @@ void mesh_from_projection(const TubularStructure& gridded,
     // The caps stay as flatten_caps put them: in their planes, the rims on the loops.
     std::vector<bool> cap_locked(r.pillowed.mesh.points.size(), false);
     for (std::size_t v = 0; v < point_cap.size(); ++v) {
-        if (point_cap[v] == no_index) continue;
-        cap_locked[options.use_pillow ? r.pillowed.point_copy[v] : static_cast<int>(v)] = true;
+        const int held = options.use_pillow ? r.pillowed.point_copy[v] : static_cast<int>(v);
+        if (point_cap[v] != no_index && held != no_index) cap_locked[held] = true;
     }
     untangle_and_optimise(r.pillowed.mesh, cap_locked, cap_locked, on_surface, surface,
                           index, options, r, clock);
@@ -203,7 +203,9 @@ void mesh_from_skeleton(const TriMesh& surface,
                         PipelineResult& r,
                         StageClock* clock)
 {
-    r.prepared = prepare_skeleton(r.input_skeleton, index, options.skeleton);
+    r.prepared = prepare_skeleton(
+        options.open_ends.empty() ? r.input_skeleton : inset_open_end_leaves(r.input_skeleton, options.open_ends), index,
+        options.skeleton);
     const PrepareSkeletonStats& ps = r.prepared.stats;
     report(clock, "skeleton",
            cat(ps.n_nodes_before, " -> ", ps.n_nodes_after, " nodes, ", ps.n_nodes_moved_inside,

@@ -60,6 +60,19 @@ int leaf_meeting(const Skeleton& s,
 
 }  // namespace
 
+Skeleton inset_open_end_leaves(Skeleton skeleton, const std::vector<OpenEnd>& ends, double depth)
+{
+    const std::vector<int> valence = skeleton_valences(skeleton);
+    for (const OpenEnd& end : ends) {
+        if (end.leaf < 0 || end.leaf >= static_cast<int>(skeleton.points.size()) || valence[end.leaf] != 1) continue;
+        Vec3& p = skeleton.points[end.leaf];
+        if ((p - end.centre).norm() > end.radius) continue;
+        const double behind = (end.centre - p).dot(end.normal);
+        if (behind < depth * end.radius) p -= (depth * end.radius - behind) * end.normal;
+    }
+    return skeleton;
+}
+
 FittedOpenEnds fit_open_ends(const Skeleton& prepared, const std::vector<OpenEnd>& ends, const FitOpenEndsOptions& options)
 {
     FittedOpenEnds result;

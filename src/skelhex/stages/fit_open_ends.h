@@ -37,6 +37,14 @@ struct FittedOpenEnds {
     } stats;
 };
 
+/// The skeleton with each open end's leaf (OpenEnd::leaf, when it is a leaf of this skeleton
+/// within a cap radius of the centre) moved back along the cap's normal to `depth` cap radii
+/// behind the plane when it lies nearer or beyond: a leaf on its cap counts as outside the
+/// surface, and the preparation would move it to a medial point, which on a short branch can
+/// fall within the junction's sphere and drop the branch as a twig (the VMTK centerlines' tubes
+/// cut open lost an outlet so).
+Skeleton inset_open_end_leaves(Skeleton skeleton, const std::vector<OpenEnd>& ends, double depth = 0.25);
+
 /// The prepared skeleton's leaves at the open ends moved where the terminal prism of each can
 /// end in its cap's plane: every node of the leaf's branch less than setback + min_last_slab
 /// cap radii behind the plane goes, and the leaf is put back at setback radii behind the

@@ -146,6 +146,7 @@ FlattenedCaps flatten_caps(const HexMesh& mesh,
         }
         std::sort(rim.begin(), rim.end());
         rim.erase(std::unique(rim.begin(), rim.end()), rim.end());
+        if (rim.empty()) continue;
         std::vector<Eigen::Vector2d> loop;
         for (const Vec3& p : end.loop) loop.push_back(frame.local(p));
 
