@@ -4,9 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include "fixtures.h"
+#include "skelhex/io/skeleton_io.h"
+#include "skelhex/io/tri_mesh_io.h"
 #include "skelhex/mesh/open_ends.h"
 #include "skelhex/mesh/plane_cut.h"
 #include "skelhex/mesh/surface_repair.h"
@@ -262,6 +266,35 @@ TEST(FitOpenEnds, a_leaf_on_its_cap_is_moved_a_quarter_radius_behind_it_before_t
     EXPECT_EQ(inset.points[0], cylinder.skeleton.points[0]);
     top.leaf = 12;  // not a leaf: left alone
     EXPECT_EQ(inset_open_end_leaves(cylinder.skeleton, {top}).points, cylinder.skeleton.points);
+}
+
+TEST(OpenEnds, the_command_line_names_the_caps_in_its_summary_stats_and_boundary_groups)
+{
+    const test::Example cylinder = open_cylinder();
+    const std::filesystem::path dir = test::temp_dir();
+    write_tri_mesh(dir / "open_cylinder.obj", cylinder.surface);
+    write_skeleton(dir / "open_cylinder.skel", cylinder.skeleton);
+    const test::CliResult r = test::run_cli("mesh " + test::quoted(dir / "open_cylinder.obj") + " " +
+                                            test::quoted(dir / "open_cylinder.skel") + " -o " + test::quoted(dir / "m.msh") +
+                                            " --stats " + test::quoted(dir / "s.json") + " --boundary-out " +
+                                            test::quoted(dir / "b.obj"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("\ncap_0: 32 quads"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\ncap_1: 32 quads"), std::string::npos) << r.out;
+    auto text = [](const std::filesystem::path& path) {
+        std::ostringstream s;
+        s << std::ifstream(path).rdbuf();
+        return s.str();
+    };
+    const std::string stats = text(dir / "s.json");
+    EXPECT_NE(stats.find("\"name\": \"cap_1\""), std::string::npos);
+    EXPECT_NE(stats.find("\"met_by_a_leaf\": 2"), std::string::npos);
+    const std::string boundary = text(dir / "b.obj");
+    EXPECT_NE(boundary.find("g wall\n"), std::string::npos);
+    EXPECT_NE(boundary.find("g cap_0\n"), std::string::npos);
+    EXPECT_NE(boundary.find("g cap_1\n"), std::string::npos);
+    EXPECT_NE(text(dir / "m.msh").find("\"cap_1\""), std::string::npos);
+    std::filesystem::remove_all(dir);
 }
 
 }  // namespace
