@@ -33,6 +33,7 @@ add_executable(skelhex_tests
   prepare_skeleton_test.cpp
   progress_line_test.cpp
   ${PROJECT_SOURCE_DIR}/app/progress_line.cpp
+  open_ends_test.cpp
   surface_repair_test.cpp
   tri_mesh_io_test.cpp
   triangle_bvh_test.cpp
@@ -224,3 +225,16 @@ add_test(NAME models.layers_cactus
           ${PROJECT_SOURCE_DIR}/../shared/data/surfaces/cactus.obj
           ${PROJECT_SOURCE_DIR}/../shared/data/skeletons/cactus.skel 3 2%)
 set_tests_properties(models.layers_cactus PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS models)
+# Open ends: the VMTK surface's inlet and outlets, and an SWC tree's tubes cut open at its
+# leaves, end in flat caps in their loops' planes, named groups of the .msh (check_open_ends.py).
+add_test(NAME vessels.open_ends_vmtk
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_open_ends.py $<TARGET_FILE:skelhex_cli>
+          ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/open_ends
+          ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71.vtp
+          ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71_centerlines.vtp)
+set_tests_properties(vessels.open_ends_vmtk PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "python;vessels")
+add_test(NAME vessels.open_ends_from_skeleton_ICA
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_open_ends.py $<TARGET_FILE:skelhex_cli>
+          ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/open_ends
+          --from-skeleton ${PROJECT_SOURCE_DIR}/../shared/data/vessels/example_centerline_ICA.swc)
+set_tests_properties(vessels.open_ends_from_skeleton_ICA PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "models;vessels")
