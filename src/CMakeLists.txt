@@ -74,6 +74,7 @@ add_library(skelhex
   skelhex/stages/untangle_polish.cpp
   skelhex/stages/untangle_quality.cpp
   skelhex/stages/untangler.cpp
+  skelhex/stages/warranted_branches.cpp
 )
 add_library(skelhex::skelhex ALIAS skelhex)
 target_include_directories(skelhex PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
