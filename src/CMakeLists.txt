@@ -48,6 +48,7 @@ add_library(skelhex
   skelhex/stages/build_junction_block.cpp
   skelhex/stages/build_tubular_structure.cpp
   skelhex/stages/choose_size.cpp
+  skelhex/stages/clean_flow_graph.cpp
   skelhex/stages/clean_skeleton.cpp
   skelhex/stages/cone_templates.cpp
   skelhex/stages/contact_surface.cpp

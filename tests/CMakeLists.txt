@@ -6,6 +6,7 @@ add_executable(skelhex_tests
   contact_surface_test.cpp
   detect_cones_test.cpp
   extract_skeleton_test.cpp
+  extraction_rule_test.cpp
   fixtures.cpp
   grade_structure_test.cpp
   hex_mesh_fields_test.cpp

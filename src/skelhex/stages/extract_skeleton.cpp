@@ -28,6 +28,8 @@
 #include "skelhex/core/timer.h"
 #include "skelhex/mesh/skeleton_arcs.h"
 #include "skelhex/mesh/surface_index.h"
+#include "skelhex/stages/clean_flow_graph.h"
+#include "skelhex/stages/warranted_branches.h"
 
 namespace skelhex {
 namespace {
@@ -256,291 +258,6 @@ Skeleton run_flow(const SurfaceMesh& mesh,
     skeleton.edges.erase(std::unique(skeleton.edges.begin(), skeleton.edges.end()),
                          skeleton.edges.end());
     return skeleton;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Clean-up: a small graph, edited by rebuilding it; every step is deterministic.
-
-double arc_length(const Skeleton& s, const SkeletonArc& arc)
-{
-    double length = 0;
-    for (size_t k = 1; k < arc.nodes.size(); ++k)
-        length += (s.points[arc.nodes[k]] - s.points[arc.nodes[k - 1]]).norm();
-    return length;
-}
-
-/// Drops the nodes marked in `remove`, renumbering the others in order, and duplicate edges.
-Skeleton compact(const Skeleton& s,
-                 const std::vector<bool>& remove,
-                 const std::vector<int>& redirect)
-{
-    const int n = static_cast<int>(s.points.size());
-    std::vector<int> target(n);
-    for (int v = 0; v < n; ++v) target[v] = redirect.empty() ? v : redirect[v];
-    std::vector<int> index(n, no_index);
-    Skeleton out;
-    for (int v = 0; v < n; ++v)
-        if (!remove[v]) {
-            index[v] = static_cast<int>(out.points.size());
-            out.points.push_back(s.points[v]);
-            out.radii.push_back(s.radii[v]);
-        }
-    for (const auto& [a0, b0] : s.edges) {
-        const int a = target[a0], b = target[b0];
-        if (remove[a] || remove[b] || a == b) continue;
-        out.edges.push_back({std::min(index[a], index[b]), std::max(index[a], index[b])});
-    }
-    std::sort(out.edges.begin(), out.edges.end());
-    out.edges.erase(std::unique(out.edges.begin(), out.edges.end()), out.edges.end());
-    return out;
-}
-
-/// Keeps the largest connected component (by node count; the first on ties).
-Skeleton largest_component(const Skeleton& s)
-{
-    const int n = static_cast<int>(s.points.size());
-    const auto adjacency = skeleton_adjacency(s);
-    std::vector<int> component(n, no_index);
-    std::vector<int> size;
-    for (int v = 0; v < n; ++v) {
-        if (component[v] != no_index) continue;
-        const int c = static_cast<int>(size.size());
-        size.push_back(0);
-        std::vector<int> stack{v};
-        component[v] = c;
-        while (!stack.empty()) {
-            const int u = stack.back();
-            stack.pop_back();
-            ++size[c];
-            for (int w : adjacency[u])
-                if (component[w] == no_index) {
-                    component[w] = c;
-                    stack.push_back(w);
-                }
-        }
-    }
-    if (size.size() <= 1) return s;
-    const int keep = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
-    std::vector<bool> remove(n);
-    for (int v = 0; v < n; ++v) remove[v] = component[v] != keep;
-    return compact(s, remove, {});
-}
-
-/// The size of every node's neighbourhood: its radius, except at a junction, where it is the
-/// largest radius of the nodes reachable within 1.5 times that size (grown to a fixed point). The
-/// flow pulls a junction into the fork, where the inscribed ball is smaller than the tubes it
-/// joins; lengths near a junction are measured against the tubes.
-std::vector<double> node_scales(const Skeleton& s)
-{
-    const auto adjacency = skeleton_adjacency(s);
-    std::vector<double> scale = s.radii;
-    std::vector<int> stamp(s.points.size(), no_index);
-    for (int j = 0; j < static_cast<int>(s.points.size()); ++j) {
-        if (adjacency[j].size() < 3) continue;
-        for (int round = 0; round < 8; ++round) {
-            const double reach = 1.5 * scale[j];
-            double largest = scale[j];
-            std::vector<int> stack{j};
-            stamp[j] = j * 8 + round;
-            while (!stack.empty()) {
-                const int u = stack.back();
-                stack.pop_back();
-                largest = std::max(largest, s.radii[u]);
-                for (int w : adjacency[u])
-                    if (stamp[w] != j * 8 + round && (s.points[w] - s.points[j]).norm() < reach) {
-                        stamp[w] = j * 8 + round;
-                        stack.push_back(w);
-                    }
-            }
-            if (largest <= scale[j]) break;
-            scale[j] = largest;
-        }
-    }
-    return scale;
-}
-
-/// Removes the leaf branch whose length, relative to its junction's radius, is smallest and
-/// below twig_factor. Returns false when there is none.
-bool prune_one_twig(Skeleton& s, const ExtractSkeletonOptions& options)
-{
-    const auto valence = skeleton_valences(s);
-    const auto arcs = skeleton_arcs(s);
-    const auto scale = node_scales(s);
-    int best = no_index;
-    double best_ratio = options.twig_factor;
-    for (int k = 0; k < static_cast<int>(arcs.size()); ++k) {
-        const auto& nodes = arcs[k].nodes;
-        if (arcs[k].is_cycle()) continue;
-        const int a = nodes.front(), b = nodes.back();
-        const bool a_leaf = valence[a] == 1, b_leaf = valence[b] == 1;
-        if (a_leaf == b_leaf)
-            continue;  // leaf to leaf (the whole skeleton) or junction to junction
-        const int junction = a_leaf ? b : a;
-        const double ratio = arc_length(s, arcs[k]) / std::max(scale[junction], 1e-300);
-        if (ratio < best_ratio) {
-            best_ratio = ratio;
-            best = k;
-        }
-    }
-    if (best == no_index) return false;
-    const auto& nodes = arcs[best].nodes;
-    const bool front_leaf = valence[nodes.front()] == 1;
-    std::vector<bool> remove(s.points.size(), false);
-    for (size_t k = 0; k + 1 < nodes.size(); ++k)
-        remove[front_leaf ? nodes[k] : nodes[nodes.size() - 1 - k]] = true;
-    s = compact(s, remove, {});
-    return true;
-}
-
-/// The nodes of every arc end at node j, listed from j (a cycle arc at j gives two).
-std::vector<std::vector<int>> arcs_leaving(const std::vector<SkeletonArc>& arcs, int j)
-{
-    std::vector<std::vector<int>> out;
-    for (const auto& arc : arcs) {
-        if (arc.nodes.front() == j) out.push_back(arc.nodes);
-        if (arc.nodes.back() == j) out.emplace_back(arc.nodes.rbegin(), arc.nodes.rend());
-    }
-    return out;
-}
-
-/// Unit direction from the first node of a path to its point at arc length `reach`.
-Vec3 leaving_direction(const Skeleton& s, const std::vector<int>& path, double reach)
-{
-    double length = 0;
-    for (size_t k = 1; k < path.size(); ++k) {
-        const Vec3 d = s.points[path[k]] - s.points[path[k - 1]];
-        const double step = d.norm();
-        if (length + step >= reach && step > 0) {
-            const Vec3 p = s.points[path[k - 1]] + d * ((reach - length) / step);
-            return (p - s.points[path[0]]).normalized();
-        }
-        length += step;
-    }
-    return (s.points[path.back()] - s.points[path[0]]).normalized();
-}
-
-/// True when the arc a..b is one of several arcs that join a and b, and at both ends the other
-/// arcs open away from it (each leaves at more than 90 degrees from it, their mean direction at
-/// more than about 145 degrees): two forks facing away from each other, >-<. It is the signature
-/// of two tubes that cross or touch at a shallow angle, which the flow splits into two
-/// junctions along their shared stretch (the pretzel's shared node).
-bool is_split_crossing(const Skeleton& s,
-                       const std::vector<double>& scale,
-                       const std::vector<SkeletonArc>& arcs,
-                       const SkeletonArc& arc)
-{
-    const int a = arc.nodes.front(), b = arc.nodes.back();
-    const auto n_joining = std::count_if(arcs.begin(), arcs.end(), [&](const SkeletonArc& other) {
-        return (other.nodes.front() == a && other.nodes.back() == b) ||
-               (other.nodes.front() == b && other.nodes.back() == a);
-    });
-    if (n_joining < 2) return false;
-    const double length = arc_length(s, arc);
-    for (const bool at_front : {true, false}) {
-        const int j = at_front ? a : b;
-        const double reach = 1.5 * scale[j];
-        const std::vector<int> bar =
-            at_front ? arc.nodes : std::vector<int>(arc.nodes.rbegin(), arc.nodes.rend());
-        const Vec3 bar_direction = leaving_direction(s, bar, std::min(reach, 0.5 * length));
-        Vec3 mean = Vec3::Zero();
-        for (const auto& path : arcs_leaving(arcs, j)) {
-            if (path == bar) continue;
-            const double half = 0.5 * arc_length(s, SkeletonArc{path});
-            const Vec3 d = leaving_direction(s, path, std::min(reach, half));
-            if (d.dot(bar_direction) >= 0) return false;
-            mean += d;
-        }
-        if (mean.normalized().dot(bar_direction) > -0.8) return false;
-    }
-    return true;
-}
-
-/// Merges the two junctions joined by the shortest arc, relative to their radius, when it is
-/// below merge_factor (or below crossing_factor for a split crossing) and the merged node is
-/// inside the surface. A cycle arc is never merged; parallel arcs between the pair become cycles.
-bool merge_one_junction_pair(Skeleton& s,
-                             const SurfaceIndex& index,
-                             const ExtractSkeletonOptions& options)
-{
-    const auto valence = skeleton_valences(s);
-    const auto arcs = skeleton_arcs(s);
-    const auto scale = node_scales(s);
-    int best = no_index;
-    double best_ratio = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < static_cast<int>(arcs.size()); ++k) {
-        const auto& nodes = arcs[k].nodes;
-        const int a = nodes.front(), b = nodes.back();
-        if (a == b || valence[a] < 3 || valence[b] < 3) continue;
-        const double ratio = arc_length(s, arcs[k]) / std::max({scale[a], scale[b], 1e-300});
-        const bool mergeable =
-            ratio < options.merge_factor ||
-            (ratio < options.crossing_factor && is_split_crossing(s, scale, arcs, arcs[k]));
-        // The merged node sits half-way between the two, which for the two junctions of a ring
-        // (rockerarm's boss) is in the hole.
-        if (mergeable && ratio < best_ratio && index.contains(0.5 * (s.points[a] + s.points[b]))) {
-            best_ratio = ratio;
-            best = k;
-        }
-    }
-    if (best == no_index) return false;
-    const int a = arcs[best].nodes.front(), b = arcs[best].nodes.back();
-    // A parallel arc a - x - b would become the doubled edge a - x: split x - b first, so that
-    // it stays a cycle.
-    for (int k = 0; k < static_cast<int>(arcs.size()); ++k) {
-        const auto& other = arcs[k].nodes;
-        if (k == best || other.size() != 3) continue;
-        if (!((other.front() == a && other.back() == b) ||
-              (other.front() == b && other.back() == a)))
-            continue;
-        const int x = other[1];
-        const Vec3 p = 0.5 * (s.points[x] + s.points[b]);
-        const int m = static_cast<int>(s.points.size());
-        s.points.push_back(p);
-        s.radii.push_back(index.distance(p));
-        for (auto& e : s.edges)
-            if (e == std::array<int, 2>{std::min(x, b), std::max(x, b)})
-                e = {std::min(x, m), std::max(x, m)};
-        s.edges.push_back({std::min(m, b), std::max(m, b)});
-    }
-    const auto& nodes = arcs[best].nodes;
-    std::vector<bool> remove(s.points.size(), false);
-    std::vector<int> redirect(s.points.size());
-    std::iota(redirect.begin(), redirect.end(), 0);
-    for (size_t k = 1; k < nodes.size(); ++k) remove[nodes[k]] = true;
-    redirect[b] = a;
-    s.points[a] = 0.5 * (s.points[a] + s.points[b]);
-    s.radii[a] = index.distance(s.points[a]);
-    s = compact(s, remove, redirect);
-    return true;
-}
-
-/// While there are more independent cycles than the genus, removes the shortest cycle arc
-/// (relative to the radius at its node) that is shorter than 2 pi times that radius: such a
-/// loop circles a junction, it does not go around a handle.
-bool remove_one_tiny_cycle(Skeleton& s, int genus)
-{
-    if (skeleton_cycles(s) <= genus) return false;
-    const auto arcs = skeleton_arcs(s);
-    int best = no_index;
-    double best_ratio = 2 * std::numbers::pi;
-    for (int k = 0; k < static_cast<int>(arcs.size()); ++k) {
-        const auto& nodes = arcs[k].nodes;
-        if (nodes.front() != nodes.back()) continue;
-        double r = 0;
-        for (int v : nodes) r = std::max(r, s.radii[v]);
-        const double ratio = arc_length(s, arcs[k]) / std::max(r, 1e-300);
-        if (ratio < best_ratio) {
-            best_ratio = ratio;
-            best = k;
-        }
-    }
-    if (best == no_index) return false;
-    const auto& nodes = arcs[best].nodes;
-    std::vector<bool> remove(s.points.size(), false);
-    for (size_t k = 1; k + 1 < nodes.size(); ++k) remove[nodes[k]] = true;
-    if (nodes.size() == 2) return false;  // cannot happen: edges are simple
-    s = compact(s, remove, {});
-    return true;
 }
 
 /// Rounds of Laplacian smoothing of the nodes of valence 2, each moving half-way to the
@@ -776,6 +493,15 @@ Skeleton refine(Skeleton s,
     return densify(s, index, options.max_spacing);
 }
 
+/// How many triangles the flow gets (ExtractSkeletonOptions::max_triangles).
+std::size_t flow_triangle_budget(double warranted, const ExtractSkeletonOptions& options)
+{
+    const double wanted = std::max(static_cast<double>(options.max_triangles),
+                                   options.triangles_per_warranted_branch * warranted);
+    const double budget = std::min(wanted, static_cast<double>(options.max_flow_triangles));
+    return static_cast<std::size_t>(std::max(budget, 4.0));
+}
+
 /// extract_skeleton on a checked surface, `index` being of its triangles in their order.
 ExtractedSkeleton extract_checked(const CheckedSurface& checked,
                                   const SurfaceIndex& index,
@@ -785,12 +511,13 @@ ExtractedSkeleton extract_checked(const CheckedSurface& checked,
     ExtractedSkeleton result;
     ExtractSkeletonStats& stats = result.stats;
     stats.genus = checked.genus;
+    stats.warranted_branches = warranted_branches(checked.mesh, index).count;
 
     Skeleton s;
     try {
         const Timer decimation_timer;
         SurfaceMesh mesh = to_surface_mesh(checked.mesh);
-        const auto n_faces = static_cast<std::size_t>(std::max(options.max_triangles, 4));
+        const auto n_faces = flow_triangle_budget(stats.warranted_branches, options);
         if (mesh.number_of_faces() > n_faces) {
             namespace SMS = CGAL::Surface_mesh_simplification;
             SMS::Count_stop_predicate<SurfaceMesh> stop(n_faces * 3 / 2);
@@ -820,18 +547,8 @@ ExtractedSkeleton extract_checked(const CheckedSurface& checked,
     for (size_t v = 0; v < s.points.size(); ++v) s.radii[v] = index.distance(s.points[v]);
     s = largest_component(s);
 
-    // Clean-up to a fixed point: twigs first, then close junctions, then tiny extra cycles.
-    while (true) {
-        if (prune_one_twig(s, options)) {
-            ++stats.n_twigs_removed;
-        } else if (merge_one_junction_pair(s, index, options)) {
-            ++stats.n_junctions_merged;
-        } else if (remove_one_tiny_cycle(s, checked.genus)) {
-            ++stats.n_cycles_removed;
-        } else {
-            break;
-        }
-    }
+    s = clean_flow_graph(std::move(s), index, checked.genus,
+                         options.warranted_arc_factor * stats.warranted_branches, options, stats);
     result.cleaned = s;
     s = refine(std::move(s), index, options, stats);
 

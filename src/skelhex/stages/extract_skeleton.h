@@ -13,7 +13,12 @@ namespace skelhex {
 /// surface is large, then a clean-up so that the graph has the topology of the shape: one leaf
 /// per limb and as many independent cycles as the surface's genus.
 struct ExtractSkeletonOptions {
-    int max_triangles = 12000;  ///< decimate larger surfaces to about this many triangles first
+    /// Larger surfaces are decimated first, to about this many triangles or, for a surface
+    /// that warrants many branches (WarrantedBranches), to triangles_per_warranted_branch times
+    /// their count, but never to more than max_flow_triangles: fewer triangles lose thin branches.
+    int max_triangles = 12000;
+    double triangles_per_warranted_branch = 100;
+    int max_flow_triangles = 150000;
     /// Mean curvature flow: weight of the velocity term (CGAL's quality_speed_tradeoff); lower
     /// converges in fewer iterations, to a less centred skeleton.
     double quality_speed_tradeoff = 0.1;
@@ -24,6 +29,14 @@ struct ExtractSkeletonOptions {
     double area_variation_factor = 1e-4;  ///< flow converged when the area changes by less
                                           ///< than this fraction of the original area
     double twig_factor = 1.0;   ///< a leaf branch shorter than factor * r_junction is dropped
+    /// The rule on side branches (leaf arcs): one is kept when its radius is at least
+    /// side_branch_radius_ratio times its parent's and it reaches out of its parent at least
+    /// side_branch_length_ratio times its radius (SideBranch); smaller ones are pruned.
+    double side_branch_radius_ratio = 0.2;
+    double side_branch_length_ratio = 2.0;
+    /// Arcs beyond warranted_arc_factor times the surface's warranted branches: the weakest
+    /// side branches are pruned until there are no more.
+    double warranted_arc_factor = 1.0;
     double merge_factor = 1.0;  ///< junctions joined by an arc shorter than factor * max(r_a,
                                 ///< r_b) are merged into one (never removing a cycle)
     /// Two junctions joined by several arcs, each a fork opening away from the other (every
@@ -42,7 +55,9 @@ struct ExtractSkeletonStats {
     int genus = 0;                  ///< of the input surface, from its Euler characteristic
     int n_iterations = 0;           ///< contraction iterations of the flow
     int n_flow_nodes = 0;           ///< nodes of the raw skeleton of the flow
-    int n_twigs_removed = 0;        ///< spurious leaf branches pruned
+    double warranted_branches = 0;  ///< of the surface (WarrantedBranches::count)
+    int n_twigs_removed = 0;        ///< spurious leaf branches and those below the rule pruned
+    int n_branches_over_budget = 0; ///< side branches pruned beyond the warranted arcs
     int n_junctions_merged = 0;     ///< junction pairs merged into one node
     int n_cycles_removed = 0;       ///< spurious tiny cycles removed (only beyond the genus)
     int n_junctions_recentred = 0;  ///< junctions moved to where their straight arcs meet
