@@ -71,6 +71,17 @@ foreach(seed RANGE 1 20)
   set_tests_properties(models.vessel_tree_${seed} PROPERTIES LABELS models TIMEOUT 900 SKIP_RETURN_CODE 77)
 endforeach()
 
+# The same trees' surfaces alone, their skeletons extracted (also label trees, to run them alone:
+# 20 runs of about 40 s of CPU each).
+foreach(seed RANGE 1 20)
+  add_test(NAME models.vessel_tree_extracted_${seed}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vessel_tree.py
+            $<TARGET_FILE:skelhex_make_vessel_tree> $<TARGET_FILE:skelhex_cli>
+            ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/vessel_trees ${seed}
+            --extracted)
+  set_tests_properties(models.vessel_tree_extracted_${seed} PROPERTIES LABELS "models;trees" TIMEOUT 900 SKIP_RETURN_CODE 77)
+endforeach()
+
 add_test(NAME cli.quality_threads_agree
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/quality_threads.sh $<TARGET_FILE:skelhex_cli>
           ${CMAKE_CURRENT_BINARY_DIR}/quality_threads
