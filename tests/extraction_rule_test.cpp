@@ -41,11 +41,11 @@ struct Tooth {
 constexpr double trunk_radius = 1;
 constexpr double tooth_spacing = 4;
 const std::vector<Tooth> teeth = {
-    {0.5, 3.0, true},    // 6 radii out
-    {0.35, 2.1, true},   // 6 radii out, a third of the trunk
-    {0.5, 0.5, false},   // a bump: 1 radius out
-    {0.12, 1.1, false},  // long, but under a fifth of the trunk
-    {0.6, 0.8, false},   // 1.3 radii out
+    {0.5, 3.0, true},     // 6 radii out
+    {0.35, 2.1, true},    // 6 radii out, a third of the trunk
+    {0.5, 0.5, false},    // a bump: 1 radius out
+    {0.12, 0.36, false},  // 3 radii out, but under a fifth of the trunk
+    {0.6, 0.8, false},    // 1.3 radii out
 };
 
 /// A trunk along z with the teeth at right angles, each `tooth_spacing` further, turning by 90

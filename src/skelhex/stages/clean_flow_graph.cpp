@@ -361,8 +361,11 @@ SideBranch measure_side_branch(const Skeleton& s,
 
 bool satisfies_side_branch_rule(const SideBranch& branch, const ExtractSkeletonOptions& options)
 {
-    return branch.radius >= options.side_branch_radius_ratio * branch.parent_radius &&
-           branch.protrusion >= options.side_branch_length_ratio * branch.radius;
+    // A thin branch that reaches far out is a limb, not a stub: ARMADILLO's thin limbs (6.9 to
+    // 12 of their radii out), pruned, left its mesh 6 to 8 % of the diagonal off the surface.
+    const bool thick = branch.radius >= options.side_branch_radius_ratio * branch.parent_radius ||
+                       branch.protrusion >= options.limb_length_ratio * branch.radius;
+    return thick && branch.protrusion >= options.side_branch_length_ratio * branch.radius;
 }
 
 Skeleton clean_flow_graph(Skeleton s,

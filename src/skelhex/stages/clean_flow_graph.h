@@ -57,7 +57,8 @@ SideBranch measure_side_branch(const Skeleton& s,
                                const std::vector<int>& path_from_junction);
 
 /// The rule: kept when radius >= side_branch_radius_ratio * parent_radius and protrusion >=
-/// side_branch_length_ratio * radius.
+/// side_branch_length_ratio * radius; a thinner branch only when it reaches out at least
+/// limb_length_ratio * radius (a limb, not a stub).
 bool satisfies_side_branch_rule(const SideBranch& branch, const ExtractSkeletonOptions& options);
 
 }  // namespace skelhex

@@ -28,12 +28,14 @@ struct ExtractSkeletonOptions {
     int max_iterations = 100;             ///< cap on the contraction iterations of the flow
     double area_variation_factor = 1e-4;  ///< flow converged when the area changes by less
                                           ///< than this fraction of the original area
-    double twig_factor = 1.0;   ///< a leaf branch shorter than factor * r_junction is dropped
+    double twig_factor = 1.0;  ///< a leaf branch shorter than factor * r_junction is dropped
     /// The rule on side branches (leaf arcs): one is kept when its radius is at least
     /// side_branch_radius_ratio times its parent's and it reaches out of its parent at least
-    /// side_branch_length_ratio times its radius (SideBranch); smaller ones are pruned.
+    /// side_branch_length_ratio times its radius (SideBranch); smaller ones are pruned, but for
+    /// a thinner branch that reaches out limb_length_ratio times its radius: a limb.
     double side_branch_radius_ratio = 0.2;
     double side_branch_length_ratio = 2.0;
+    double limb_length_ratio = 4.0;
     /// Arcs beyond warranted_arc_factor times the surface's warranted branches: the weakest
     /// side branches are pruned until there are no more.
     double warranted_arc_factor = 1.0;
@@ -51,17 +53,17 @@ struct ExtractSkeletonOptions {
 };
 
 struct ExtractSkeletonStats {
-    int n_triangles_used = 0;       ///< triangles of the (decimated) surface given to the flow
-    int genus = 0;                  ///< of the input surface, from its Euler characteristic
-    int n_iterations = 0;           ///< contraction iterations of the flow
-    int n_flow_nodes = 0;           ///< nodes of the raw skeleton of the flow
-    double warranted_branches = 0;  ///< of the surface (WarrantedBranches::count)
-    int n_twigs_removed = 0;        ///< spurious leaf branches and those below the rule pruned
-    int n_branches_over_budget = 0; ///< side branches pruned beyond the warranted arcs
-    int n_junctions_merged = 0;     ///< junction pairs merged into one node
-    int n_cycles_removed = 0;       ///< spurious tiny cycles removed (only beyond the genus)
-    int n_junctions_recentred = 0;  ///< junctions moved to where their straight arcs meet
-    int n_nodes_recentred = 0;      ///< nodes moved onto the medial ridge
+    int n_triangles_used = 0;        ///< triangles of the (decimated) surface given to the flow
+    int genus = 0;                   ///< of the input surface, from its Euler characteristic
+    int n_iterations = 0;            ///< contraction iterations of the flow
+    int n_flow_nodes = 0;            ///< nodes of the raw skeleton of the flow
+    double warranted_branches = 0;   ///< of the surface (WarrantedBranches::count)
+    int n_twigs_removed = 0;         ///< spurious leaf branches and those below the rule pruned
+    int n_branches_over_budget = 0;  ///< side branches pruned beyond the warranted arcs
+    int n_junctions_merged = 0;      ///< junction pairs merged into one node
+    int n_cycles_removed = 0;        ///< spurious tiny cycles removed (only beyond the genus)
+    int n_junctions_recentred = 0;   ///< junctions moved to where their straight arcs meet
+    int n_nodes_recentred = 0;       ///< nodes moved onto the medial ridge
     int n_nodes = 0;
     int n_leaves = 0;
     int n_junctions = 0;
