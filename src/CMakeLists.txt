@@ -53,6 +53,7 @@ add_library(skelhex
   skelhex/stages/build_junction_block.cpp
   skelhex/stages/build_tubular_structure.cpp
   skelhex/stages/choose_size.cpp
+  skelhex/stages/clean_flow_graph.cpp
   skelhex/stages/clean_skeleton.cpp
   skelhex/stages/cone_templates.cpp
   skelhex/stages/contact_surface.cpp
@@ -84,6 +85,7 @@ add_library(skelhex
   skelhex/stages/untangle_polish.cpp
   skelhex/stages/untangle_quality.cpp
   skelhex/stages/untangler.cpp
+  skelhex/stages/warranted_branches.cpp
 )
 add_library(skelhex::skelhex ALIAS skelhex)
 target_include_directories(skelhex PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

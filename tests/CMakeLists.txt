@@ -7,6 +7,7 @@ add_executable(skelhex_tests
   contact_surface_test.cpp
   detect_cones_test.cpp
   extract_skeleton_test.cpp
+  extraction_rule_test.cpp
   fixtures.cpp
   branch_levels_test.cpp
   grade_structure_test.cpp
@@ -71,6 +72,17 @@ foreach(seed RANGE 1 20)
             $<TARGET_FILE:skelhex_make_vessel_tree> $<TARGET_FILE:skelhex_cli>
             ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/vessel_trees ${seed})
   set_tests_properties(models.vessel_tree_${seed} PROPERTIES LABELS models TIMEOUT 900 SKIP_RETURN_CODE 77)
+endforeach()
+
+# The same trees' surfaces alone, their skeletons extracted (also label trees, to run them alone:
+# 20 runs of about 40 s of CPU each).
+foreach(seed RANGE 1 20)
+  add_test(NAME models.vessel_tree_extracted_${seed}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_vessel_tree.py
+            $<TARGET_FILE:skelhex_make_vessel_tree> $<TARGET_FILE:skelhex_cli>
+            ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/vessel_trees ${seed}
+            --extracted)
+  set_tests_properties(models.vessel_tree_extracted_${seed} PROPERTIES LABELS "models;trees" TIMEOUT 900 SKIP_RETURN_CODE 77)
 endforeach()
 
 add_test(NAME cli.quality_threads_agree
