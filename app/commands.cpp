@@ -39,6 +39,7 @@
 #include "skelhex/pipeline.h"
 #include "skelhex/quality/describe_hex_mesh.h"
 #include "skelhex/quality/quality_report.h"
+#include "skelhex/stages/choose_open_ends.h"
 #include "skelhex/stages/move_nodes_inside.h"
 
 namespace skelhex::cli {
@@ -94,30 +95,37 @@ RepairedSurface load_surface(const std::string& path)
     return load_surface(path, read_surface(path));
 }
 
-/// The holes of `input` that end a branch of `skeleton` filled flat, the others as any hole,
-/// and those ends: the open ends of the mesh.
-std::pair<RepairedSurface, std::vector<OpenEnd>> with_open_ends(const std::string& path, const TriMesh& input,
-                                                                const Skeleton& skeleton, bool log_repairs)
+/// The holes of `input` that end a branch of `skeleton` (given, or else extracted) filled flat,
+/// the others as any hole, and those ends: the open ends of the mesh.
+ChosenOpenEnds with_open_ends(const std::string& path, const TriMesh& input, const std::optional<Skeleton>& skeleton,
+                              const ExtractSkeletonOptions& extraction, bool log_repairs)
 {
     Timer timer;
-    SurfaceRepairOptions options;
-    options.fill_flat = [&skeleton](const std::vector<Vec3>& loop) { return leaf_ended_by(loop, skeleton) != no_index; };
-    RepairedSurface surface = about_file(path, [&] { return repair_surface(input, options); });
+    ChooseOpenEndsOptions options;
+    options.extraction = extraction;
+    ChosenOpenEnds chosen = about_file(path, [&] { return choose_open_ends(input, skeleton, options); });
+    const RepairedSurface& surface = chosen.surface;
     if (log_repairs) {
         for (const auto& repair : surface.repairs) log_warning(path + ": repaired: " + repair);
     }
-    std::vector<OpenEnd> ends = find_open_ends(surface, skeleton);
     std::string leaves;
-    for (const OpenEnd& end : ends) leaves += (leaves.empty() ? "" : ", ") + std::to_string(end.leaf);
-    const std::string holes = surface.holes.empty()
-                                  ? ""
-                                  : ", " + std::to_string(ends.size()) + " of " + std::to_string(surface.holes.size()) +
-                                        " holes end a skeleton branch and stay open as flat caps" +
-                                        (ends.empty() ? "" : " (leaves " + leaves + ")");
+    for (const OpenEnd& end : chosen.ends) leaves += (leaves.empty() ? "" : ", ") + std::to_string(end.leaf);
+    const std::string n_holes = std::to_string(surface.holes.size());
+    std::string holes;
+    if (surface.holes.empty()) {
+        // a closed surface: nothing to say of holes
+    } else if (!skeleton && chosen.stats.n_candidates == 0) {
+        holes = ", " + n_holes + " holes filled, none large and round enough to be an open end";
+    } else {
+        holes = ", " + std::to_string(chosen.ends.size()) + " of " + n_holes + " holes end " +
+                (skeleton ? "a skeleton branch" : "a branch of the extracted skeleton") + " and stay open as flat caps" +
+                (chosen.ends.empty() ? "" : " (leaves " + leaves + ")");
+    }
+    const std::string tried = chosen.stats.n_extractions > 1 ? "; the holes that ended none filled and the skeleton extracted again" : "";
     log_info("surface " + path + ": " + std::to_string(surface.mesh.points.size()) + " points, " +
-             std::to_string(surface.mesh.triangles.size()) + " triangles" + holes + " (" + fixed_text(timer.seconds(), 2) +
-             " s)");
-    return {std::move(surface), std::move(ends)};
+             std::to_string(surface.mesh.triangles.size()) + " triangles" + holes + tried + " (" +
+             fixed_text(timer.seconds(), 2) + " s)");
+    return chosen;
 }
 
 HexMeshWriteOptions encoding_options(bool ascii, bool binary)
@@ -159,8 +167,8 @@ std::tuple<RepairedSurface, Skeleton, std::vector<OpenEnd>> surface_from_skeleto
     });
     if (command.open_ends) {
         // The cut ends are holes the repair fills; they are meant, not defects.
-        auto [surface, ends] = with_open_ends(command.from_skeleton, tubes, skeleton, false);
-        return {std::move(surface), skeleton, std::move(ends)};
+        ChosenOpenEnds chosen = with_open_ends(command.from_skeleton, tubes, skeleton, {}, false);
+        return {std::move(chosen.surface), skeleton, std::move(chosen.ends)};
     }
     RepairedSurface surface = about_file(command.from_skeleton, [&] { return repair_surface(tubes); });
     for (const auto& repair : surface.repairs) log_warning(command.from_skeleton + ": tube surface repaired: " + repair);
@@ -194,16 +202,18 @@ int run_mesh(const MeshCommand& command)
     const bool from_skeleton = !command.from_skeleton.empty();
     RepairedSurface surface;
     std::optional<Skeleton> skeleton;
+    std::optional<ExtractedSkeleton> extracted;
     PipelineOptions options;
     if (from_skeleton) {
         std::tie(surface, skeleton, options.open_ends) = surface_from_skeleton(command);
-    } else if (command.skeleton.empty()) {
-        surface = load_surface(command.surface);
     } else {
-        // Which holes stay open depends on the skeleton's leaves.
+        // Which holes stay open depends on the skeleton's leaves, given or extracted.
         const TriMesh input = read_surface(command.surface);
-        skeleton = load_skeleton(command.skeleton).skeleton;
-        std::tie(surface, options.open_ends) = with_open_ends(command.surface, input, *skeleton, true);
+        if (!command.skeleton.empty()) skeleton = load_skeleton(command.skeleton).skeleton;
+        ChosenOpenEnds chosen = with_open_ends(command.surface, input, skeleton, options.extraction, true);
+        surface = std::move(chosen.surface);
+        options.open_ends = std::move(chosen.ends);
+        extracted = std::move(chosen.extracted);
     }
     const std::string& surface_name = from_skeleton ? command.from_skeleton : command.surface;
     options.level = command.level;
@@ -223,17 +233,16 @@ int run_mesh(const MeshCommand& command)
     const PipelineResult result = [&] {
         try {
             return about_file(blamed, [&] {
-                return run_pipeline(
-                    surface.mesh, skeleton, options,
-                    [&](const StageReport& stage) {
-                        progress.stage_done();
-                        log_info(stage.name + ": " + stage.summary + " (" +
-                                 fixed_text(stage.seconds, 2) + " s, " +
-                                 fixed_text(stage.peak_rss_mb, 0) + " MB)");
-                    },
-                    [&](const std::string& stage, std::int64_t done, std::int64_t total) {
-                        progress.update(stage, done, total);
-                    });
+                const auto on_stage = [&](const StageReport& stage) {
+                    progress.stage_done();
+                    log_info(stage.name + ": " + stage.summary + " (" + fixed_text(stage.seconds, 2) + " s, " +
+                             fixed_text(stage.peak_rss_mb, 0) + " MB)");
+                };
+                const auto on_progress = [&](const std::string& stage, std::int64_t done, std::int64_t total) {
+                    progress.update(stage, done, total);
+                };
+                if (extracted) return run_pipeline(surface.mesh, *extracted, options, on_stage, on_progress);
+                return run_pipeline(surface.mesh, skeleton, options, on_stage, on_progress);
             });
         } catch (const TooManyHexes& e) {
             progress.stage_done();

@@ -52,6 +52,7 @@ add_library(skelhex
   skelhex/stages/branch_levels.cpp
   skelhex/stages/build_junction_block.cpp
   skelhex/stages/build_tubular_structure.cpp
+  skelhex/stages/choose_open_ends.cpp
   skelhex/stages/choose_size.cpp
   skelhex/stages/clean_skeleton.cpp
   skelhex/stages/cone_templates.cpp

@@ -3,6 +3,7 @@ include(GoogleTest)
 add_executable(skelhex_tests
   boundary_coverage_test.cpp
   boundary_layers_test.cpp
+  choose_open_ends_test.cpp
   cone_templates_test.cpp
   contact_surface_test.cpp
   detect_cones_test.cpp

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "skelhex/core/memory.h"
@@ -43,9 +44,10 @@ public:
         };
     }
 
-    void done(const std::string& name, const std::string& summary)
+    /// The stage that ends now, timed since the last one unless its `seconds` are known.
+    void done(const std::string& name, const std::string& summary, std::optional<double> seconds = std::nullopt)
     {
-        StageReport report{name, timer_.seconds(),
+        StageReport report{name, seconds.value_or(timer_.seconds()),
                            static_cast<double>(peak_rss_bytes()) / (1 << 20), summary};
         result_.stages.push_back(report);
         if (on_stage_) on_stage_(report);
@@ -652,11 +654,15 @@ TooManyHexes::TooManyHexes(std::int64_t n_hexes_, std::int64_t limit_, int level
       level(level_)
 {}
 
-PipelineResult run_pipeline(const TriMesh& surface,
-                            const std::optional<Skeleton>& skeleton,
-                            const PipelineOptions& options,
-                            const std::function<void(const StageReport&)>& on_stage,
-                            const StageProgress& on_progress)
+namespace {
+
+/// run_pipeline from the skeleton given, or else the one extracted beforehand, or else extracted here.
+PipelineResult run_from(const TriMesh& surface,
+                        const std::optional<Skeleton>& skeleton,
+                        const ExtractedSkeleton* extracted_before,
+                        const PipelineOptions& options,
+                        const std::function<void(const StageReport&)>& on_stage,
+                        const StageProgress& on_progress)
 {
     if (options.layers.relative_to_radius) {
         if (const auto why = layers_too_deep(options.layers, 0)) throw InputError(*why);
@@ -675,12 +681,14 @@ PipelineResult run_pipeline(const TriMesh& surface,
         }
         r.input_skeleton = *skeleton;
     } else {
-        ExtractedSkeleton extracted = extract_skeleton(surface, index, options.extraction);
+        ExtractedSkeleton extracted = extracted_before ? *extracted_before : extract_skeleton(surface, index, options.extraction);
         r.input_skeleton = std::move(extracted.skeleton);
         cleaned = std::move(extracted.cleaned);
         r.skeleton_was_extracted = true;
-        clock.done("skeleton extraction", cat(r.input_skeleton.points.size(), " nodes, ",
-                                              skeleton_cycles(r.input_skeleton), " cycles"));
+        clock.done("skeleton extraction",
+                   cat(r.input_skeleton.points.size(), " nodes, ", skeleton_cycles(r.input_skeleton), " cycles",
+                       extracted_before ? " (extracted beforehand)" : ""),
+                   extracted_before ? std::optional(extracted.stats.seconds) : std::nullopt);
     }
 
     PipelineOptions fitting = options;
@@ -712,6 +720,26 @@ PipelineResult run_pipeline(const TriMesh& surface,
     r.fields = std::move(groups.fields);
     r.caps = std::move(groups.caps);
     return r;
+}
+
+}  // namespace
+
+PipelineResult run_pipeline(const TriMesh& surface,
+                            const std::optional<Skeleton>& skeleton,
+                            const PipelineOptions& options,
+                            const std::function<void(const StageReport&)>& on_stage,
+                            const StageProgress& on_progress)
+{
+    return run_from(surface, skeleton, nullptr, options, on_stage, on_progress);
+}
+
+PipelineResult run_pipeline(const TriMesh& surface,
+                            const ExtractedSkeleton& extracted,
+                            const PipelineOptions& options,
+                            const std::function<void(const StageReport&)>& on_stage,
+                            const StageProgress& on_progress)
+{
+    return run_from(surface, std::nullopt, &extracted, options, on_stage, on_progress);
 }
 
 }  // namespace skelhex

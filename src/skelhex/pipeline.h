@@ -186,4 +186,13 @@ PipelineResult run_pipeline(const TriMesh& surface,
                             const std::function<void(const StageReport&)>& on_stage = {},
                             const StageProgress& on_progress = {});
 
+/// The same without a skeleton, from the one extracted from `surface` beforehand with
+/// options.extraction (as choose_open_ends extracts it to decide the open ends): the result is
+/// the one run_pipeline(surface, std::nullopt, options) gives, without extracting again.
+PipelineResult run_pipeline(const TriMesh& surface,
+                            const ExtractedSkeleton& extracted,
+                            const PipelineOptions& options = {},
+                            const std::function<void(const StageReport&)>& on_stage = {},
+                            const StageProgress& on_progress = {});
+
 }  // namespace skelhex

@@ -57,6 +57,20 @@ OpenEnd fit_loop_plane(const std::vector<Vec3>& loop, const Vec3& outward)
     return end;
 }
 
+bool may_be_open_end(const std::vector<Vec3>& loop, double diagonal, const CandidateEndRule& rule)
+{
+    if (static_cast<int>(loop.size()) < std::max(rule.min_points, 3)) return false;
+    const OpenEnd end = fit_loop_plane(loop, Vec3::UnitZ());
+    double nearest = std::numeric_limits<double>::infinity(), farthest = 0;
+    for (const Vec3& p : loop) {
+        const double d = (p - end.centre).norm();
+        nearest = std::min(nearest, d);
+        farthest = std::max(farthest, d);
+    }
+    return end.radius >= rule.min_radius * diagonal && nearest >= rule.min_roundness * farthest &&
+           end.flatness <= rule.max_flatness * end.radius;
+}
+
 int leaf_ended_by(const std::vector<Vec3>& loop, const Skeleton& skeleton, const OpenEndRule& rule)
 {
     if (loop.size() < 3) return no_index;

@@ -37,6 +37,25 @@ struct OpenEndRule {
 /// SurfaceRepairOptions::fill_flat asks of each hole for a surface with open ends.
 int leaf_ended_by(const std::vector<Vec3>& loop, const Skeleton& skeleton, const OpenEndRule& rule = {});
 
+/// When a hole may be an inlet or outlet before any skeleton says so (for an extraction, which
+/// needs the surface closed first): large, at least `min_points` points and a mean radius of at
+/// least `min_radius` of the surface's bounding-box diagonal, and roughly round, its nearest
+/// point to the centre at least `min_roundness` as far as its farthest, and every point within
+/// `max_flatness` radii of its best-fit plane. Vessel cuts pass it with room (the VMTK case's
+/// three loops: 70 to 88 points, radii 4.5 to 7.9 % of the diagonal, roundness .81 to .91, flat);
+/// the scanning holes of DINOSAUR fail it (at most 12 points, radii under 0.5 %, roundness
+/// under .3 for those of more than 6 points).
+struct CandidateEndRule {
+    int min_points = 12;
+    double min_radius = 0.005;
+    double min_roundness = 0.5;
+    double max_flatness = 0.25;
+};
+
+/// Whether a hole's loop may be an open end (CandidateEndRule), on a surface of bounding-box
+/// diagonal `diagonal`.
+bool may_be_open_end(const std::vector<Vec3>& loop, double diagonal, const CandidateEndRule& rule = {});
+
 /// The holes of a repaired surface filled flat that end a branch of `skeleton` (leaf_ended_by),
 /// each leaf taking at most its nearest loop; in the order of their leaves' node indices (the
 /// cap numbering). The normals point out of the repaired surface.
