@@ -148,5 +148,14 @@ py::array values_array(const std::vector<double>& values)
 py::array triangles_array(const std::vector<std::array<int, 3>>& triangles) { return indices_array(triangles); }
 py::array edges_array(const std::vector<std::array<int, 2>>& edges) { return indices_array(edges); }
 py::array hexes_array(const std::vector<std::array<int, 8>>& hexes) { return indices_array(hexes); }
+py::array quads_array(const std::vector<std::array<int, 4>>& quads) { return indices_array(quads); }
+
+py::array ids_array(const std::vector<int>& ids)
+{
+    py::array_t<std::int64_t> a(static_cast<py::ssize_t>(ids.size()));
+    auto v = a.mutable_unchecked<1>();
+    for (std::size_t i = 0; i < ids.size(); ++i) v(static_cast<py::ssize_t>(i)) = ids[i];
+    return a;
+}
 
 }  // namespace skelhex::python

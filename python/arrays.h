@@ -25,5 +25,7 @@ py::array values_array(const std::vector<double>& values);
 py::array triangles_array(const std::vector<std::array<int, 3>>& triangles);
 py::array edges_array(const std::vector<std::array<int, 2>>& edges);
 py::array hexes_array(const std::vector<std::array<int, 8>>& hexes);
+py::array quads_array(const std::vector<std::array<int, 4>>& quads);
+py::array ids_array(const std::vector<int>& ids);  ///< N int64
 
 }  // namespace skelhex::python

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "inputs.h"
 
+#include <utility>
+
 #include "arrays.h"
 #include "skelhex/core/error.h"
 #include "skelhex/io/hex_mesh_io.h"
@@ -9,6 +11,7 @@
 #include "skelhex/io/tri_mesh_io.h"
 #include "skelhex/mesh/skeleton_check.h"
 #include "skelhex/mesh/surface_repair.h"
+#include "skelhex/stages/choose_open_ends.h"
 
 namespace skelhex::python {
 namespace {
@@ -63,23 +66,42 @@ std::string path_text(const py::handle& object)
     return py::module_::import("os").attr("fsdecode")(object).cast<std::string>();
 }
 
-Loaded<TriMesh> load_surface(const py::handle& surface, bool repair)
+InputSurface read_input_surface(const py::handle& surface)
 {
-    Loaded<TriMesh> loaded;
-    std::string source = "surface";
+    InputSurface input{.read = {}, .source = "surface"};
     if (is_path(surface)) {
-        source = path_text(surface);
-        TriMeshRead read = read_tri_mesh(source);
-        loaded.value = std::move(read.mesh);
-        loaded.warnings = prefixed(source, read.warnings);
+        input.source = path_text(surface);
+        TriMeshRead read = read_tri_mesh(input.source);
+        input.read.value = std::move(read.mesh);
+        input.read.warnings = prefixed(input.source, read.warnings);
     } else {
         const py::sequence arrays = parts(surface, 2, "surface", "a (points, triangles) pair");
-        loaded.value = tri_mesh_from_arrays(arrays[0], arrays[1]);
+        input.read.value = tri_mesh_from_arrays(arrays[0], arrays[1]);
     }
+    return input;
+}
+
+Loaded<TriMesh> load_surface(const py::handle& surface, bool repair)
+{
+    auto [loaded, source] = read_input_surface(surface);
     if (!repair) return loaded;
     RepairedSurface repaired = about(source, [&] { return repair_surface(loaded.value); });
     loaded.value = std::move(repaired.mesh);
     append(loaded.warnings, prefixed(source, repaired.repairs, "repaired: "));
+    return loaded;
+}
+
+Loaded<ChosenOpenEnds> open_surface(InputSurface input, const std::optional<Skeleton>& skeleton,
+                                    const ExtractSkeletonOptions& extraction)
+{
+    ChooseOpenEndsOptions options;
+    options.extraction = extraction;
+    Loaded<ChosenOpenEnds> loaded{.value = {}, .warnings = std::move(input.read.warnings)};
+    {
+        const py::gil_scoped_release unlocked;
+        loaded.value = about(input.source, [&] { return choose_open_ends(input.read.value, skeleton, options); });
+    }
+    append(loaded.warnings, prefixed(input.source, loaded.value.surface.repairs, "repaired: "));
     return loaded;
 }
 

@@ -4,12 +4,14 @@
 
 #include <pybind11/pybind11.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "skelhex/mesh/hex_mesh.h"
 #include "skelhex/mesh/skeleton.h"
 #include "skelhex/mesh/tri_mesh.h"
+#include "skelhex/stages/choose_open_ends.h"
 
 /// The inputs of the module's functions, each given as a path or as arrays, read, checked and
 /// repaired as the command line does, with what was noticed on the way.
@@ -32,6 +34,21 @@ std::string path_text(const py::handle& object);
 /// A surface from a path or a (points, triangles) pair; with `repair`, closed, manifold and
 /// outward as skelhex needs it (as `skelhex mesh` repairs it).
 Loaded<TriMesh> load_surface(const py::handle& surface, bool repair);
+
+/// A surface as read from a path or a (points, triangles) pair, and what names it in messages:
+/// its path, or "surface".
+struct InputSurface {
+    Loaded<TriMesh> read;
+    std::string source;
+};
+InputSurface read_input_surface(const py::handle& surface);
+
+/// The surface repaired for `skelhex mesh`, as it repairs it: the holes that end a branch of
+/// `skeleton` (given, or else extracted with `extraction`) kept open, filled flat, the others
+/// faired (choose_open_ends). Runs without the GIL.
+Loaded<ChosenOpenEnds> open_surface(InputSurface input,
+                                    const std::optional<Skeleton>& skeleton,
+                                    const ExtractSkeletonOptions& extraction);
 
 /// A skeleton from a path or a (points, radii, edges) triple, checked (one connected graph).
 Loaded<Skeleton> load_checked_skeleton(const py::handle& skeleton);

@@ -25,28 +25,58 @@ struct MeshResult {
     py::dict quality;  ///< quality_dict
     py::list stages;   ///< {name, seconds, peak_rss_mb, summary} per stage, in order
     py::dict stats;    ///< the whole --stats document
+    py::array boundary;         ///< K x 4 int64, the boundary quads, outward
+    py::array boundary_groups;  ///< K int64, each quad's index into group_names
+    py::list group_names;       ///< "wall", then "cap_0", "cap_1", ... for the open ends
+    py::list caps;              ///< stats["caps"]: name, quads, area, centre, normal of each cap
 };
+
+/// The boundary quads of the final mesh and their groups, into `out`.
+void add_boundary_groups(const HexMeshFields& fields, MeshResult& out)
+{
+    std::vector<std::array<int, 4>> quads;
+    std::vector<int> groups;
+    for (const BoundaryFace& face : fields.boundary) {
+        quads.push_back(face.corners);
+        groups.push_back(face.group);
+    }
+    out.boundary = quads_array(quads);
+    out.boundary_groups = ids_array(groups);
+    for (const std::string& name : fields.group_names) out.group_names.append(name);
+}
 
 MeshResult mesh(const py::object& surface, const py::object& skeleton, const py::kwargs& kwargs)
 {
-    const MeshSettings settings = mesh_settings(kwargs);
-    const Loaded<TriMesh> loaded_surface = load_surface(surface, true);
-    warn(loaded_surface.warnings);
+    MeshSettings settings = mesh_settings(kwargs);
+    InputSurface input = read_input_surface(surface);
     std::optional<Skeleton> given_skeleton;
     if (!skeleton.is_none()) {
         const Loaded<Skeleton> loaded = load_checked_skeleton(skeleton);
         warn(loaded.warnings);
         given_skeleton = loaded.value;
     }
+    set_thread_count(settings.threads);
+    // Which holes stay open depends on the skeleton's leaves, given or extracted.
+    Loaded<ChosenOpenEnds> chosen = open_surface(std::move(input), given_skeleton, settings.pipeline.extraction);
+    warn(chosen.warnings);
+    settings.pipeline.open_ends = std::move(chosen.value.ends);
     const PipelineResult result = [&] {
         const py::gil_scoped_release unlocked;
-        set_thread_count(settings.threads);
-        return run_pipeline(loaded_surface.value, given_skeleton, settings.pipeline);
+        const TriMesh& repaired = chosen.value.surface.mesh;
+        if (chosen.value.extracted) return run_pipeline(repaired, *chosen.value.extracted, settings.pipeline);
+        return run_pipeline(repaired, given_skeleton, settings.pipeline);
     }();
     for (const std::string& line : result.prepared.warnings) warn({"skeleton: " + line});
     const py::dict stats = stats_dict(result);
-    return {points_array(result.mesh().points), hexes_array(result.mesh().hexes),
-            quality_dict(result.quality), stats["stages"], stats};
+    MeshResult out;
+    out.points = points_array(result.mesh().points);
+    out.hexes = hexes_array(result.mesh().hexes);
+    out.quality = quality_dict(result.quality);
+    out.stages = stats["stages"];
+    out.stats = stats;
+    out.caps = stats["caps"];
+    add_boundary_groups(result.fields, out);
+    return out;
 }
 
 py::dict quality(const py::object& mesh, const py::object& surface, const py::kwargs& kwargs)
@@ -109,6 +139,12 @@ PYBIND11_MODULE(skelhex, m)
         .def_readonly("quality", &MeshResult::quality, "the quality report (skelhex quality --json), with min_sj and mean_sj on top")
         .def_readonly("stages", &MeshResult::stages, "name, seconds, peak_rss_mb and summary of every stage, in order")
         .def_readonly("stats", &MeshResult::stats, "the whole report of skelhex mesh --stats")
+        .def_readonly("boundary", &MeshResult::boundary, "K x 4 int64 array of the boundary quads, outward")
+        .def_readonly("boundary_groups", &MeshResult::boundary_groups,
+                      "K int64 array: each boundary quad's group, an index into group_names")
+        .def_readonly("group_names", &MeshResult::group_names,
+                      "the boundary groups: 'wall', then 'cap_0', 'cap_1', ... for the open ends")
+        .def_readonly("caps", &MeshResult::caps, "name, quads, area, centre and outward normal of each flat cap")
         .def("__repr__", [](const MeshResult& r) {
             return "<skelhex.MeshResult: " + std::to_string(py::len(r.points)) + " points, " +
                    std::to_string(py::len(r.hexes)) + " hexes, min SJ " +
@@ -120,8 +156,10 @@ PYBIND11_MODULE(skelhex, m)
           "     pillow=True, recompute_radii=False, samples=20000, threads=0, layers=0,\n"
           "     first_layer='2%', layer_growth=1.2) -> MeshResult\n\n"
           "Runs skelhex's whole pipeline, as `skelhex mesh`. surface: a path or a (points Nx3,\n"
-          "triangles Mx3) pair, repaired as the command line does; skeleton: a path, a (points Nx3,\n"
-          "radii N, edges Mx2) triple, or None to extract one. hexes (a count) or size (a mean edge\n"
+          "triangles Mx3) pair, repaired as the command line does (holes where a branch of the\n"
+          "skeleton, given or extracted, ends stay open as flat caps: groups cap_0, ... of boundary,\n"
+          "listed in caps); skeleton: a path, a (points Nx3, radii N, edges Mx2) triple, or None to\n"
+          "extract one. hexes (a count) or size (a mean edge\n"
           "length) choose the size instead of level. layers graded boundary layers, the first\n"
           "first_layer thick (a number: absolute; '2%': of the local radius), each next one inward\n"
           "layer_growth times thicker; stats['boundary_layers'] measures them. Raises InputError (a ValueError),\n"

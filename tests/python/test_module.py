@@ -211,3 +211,41 @@ def test_mesh_adds_graded_boundary_layers(example):
         skelhex.mesh(str(SURFACE), SKELETON, layers=1, layer_growth=9.0)
     with pytest.raises(skelhex.InputError, match="11.3 times the local radius deep"):
         skelhex.mesh(str(SURFACE), SKELETON, layers=10, first_layer="10%", layer_growth=1.5)
+
+
+def open_cylinder(n_around=48, n_rings=61, length=6.0):
+    """A cylinder of radius 1 along z from 0 to length, open at both ends, as (points, triangles)."""
+    theta = 2 * np.pi * np.arange(n_around) / n_around
+    z = np.linspace(0, length, n_rings)
+    points = np.array([(np.cos(t), np.sin(t), h) for h in z for t in theta])
+    triangles = []
+    for i in range(n_rings - 1):
+        for j in range(n_around):
+            a, b = i * n_around + j, i * n_around + (j + 1) % n_around
+            triangles += [(a, b, b + n_around), (a, b + n_around, a + n_around)]
+    return points, np.array(triangles)
+
+
+@pytest.mark.parametrize("given", [False, True])
+def test_open_ends_become_flat_caps_with_their_groups(given):
+    points, triangles = open_cylinder()
+    axis = np.array([(0, 0, z) for z in np.linspace(0, 6, 25)])
+    skeleton = (axis, np.ones(len(axis)), np.array([(i, i + 1) for i in range(len(axis) - 1)])) if given else None
+    result = skelhex.mesh((points, triangles), skeleton)
+    assert result.quality["min_sj"] > 0.5
+    assert result.group_names == ["wall", "cap_0", "cap_1"]
+    assert [c["name"] for c in result.caps] == ["cap_0", "cap_1"] and result.caps == result.stats["caps"]
+    assert result.boundary.shape == (len(result.boundary_groups), 4)
+    assert sorted(set(result.boundary_groups.tolist())) == [0, 1, 2]
+    for group, cap in enumerate(result.caps, start=1):
+        quads = result.boundary[result.boundary_groups == group]
+        assert len(quads) == cap["quads"]
+        z = result.points[np.unique(quads)][:, 2]
+        plane = 0.0 if cap["normal"][2] < 0 else 6.0
+        assert np.abs(z - plane).max() < 0.01  # 1 % of the radius
+    assert result.points[:, 2].min() > -0.01 and result.points[:, 2].max() < 6.01  # no dome
+
+
+def test_a_closed_surface_has_only_a_wall(example):
+    assert example.group_names == ["wall"] and example.caps == []
+    assert len(example.boundary) == example.quality["topology"]["boundary"]["quads"]
