@@ -234,6 +234,12 @@ add_test(NAME vessels.open_ends_vmtk
           ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71.vtp
           ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71_centerlines.vtp)
 set_tests_properties(vessels.open_ends_vmtk PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "python;vessels")
+# The same surface without its centerlines: the extracted skeleton's leaves end the three loops.
+add_test(NAME vessels.open_ends_vmtk_extracted
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_open_ends.py $<TARGET_FILE:skelhex_cli>
+          ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/open_ends
+          ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71.vtp --extracted)
+set_tests_properties(vessels.open_ends_vmtk_extracted PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "python;vessels")
 add_test(NAME vessels.open_ends_from_skeleton_ICA
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_open_ends.py $<TARGET_FILE:skelhex_cli>
           ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/open_ends

@@ -2,10 +2,11 @@
 """End to end with open ends: the caps of the mesh are flat, in their loops' planes, named groups.
 
     check_open_ends.py SKELHEX HEXCHECK OUT_DIR SURFACE SKELETON
+    check_open_ends.py SKELHEX HEXCHECK OUT_DIR SURFACE --extracted
     check_open_ends.py SKELHEX HEXCHECK OUT_DIR --from-skeleton SKELETON.swc
 
 The first form meshes SURFACE (a VTK PolyData surface open at its inlets and outlets) with
-SKELETON, the second the tubes of an SWC tree cut open at its leaves (--open-ends). Each writes
+SKELETON, the second without one (the skeleton extracted, every loop still a cap), the third the tubes of an SWC tree cut open at its leaves (--open-ends). Each writes
 .msh and .mesh, runs hexcheck --strict on both (with --surface: the input surface, or the tube
 surface), reads the .msh groups back with meshio and checks: the groups are volume, wall,
 cap_0 ... cap_{n-1}, one cap per open loop (per leaf); every point of cap i lies within 1 % of
@@ -104,7 +105,8 @@ def main():
         sys.exit(__doc__)
     skelhex, hexcheck, out_dir, first, skeleton = sys.argv[1:6]
     from_skeleton = first == "--from-skeleton"
-    for path in [pathlib.Path(skeleton), pathlib.Path(hexcheck)] + ([] if from_skeleton else [pathlib.Path(first)]):
+    extracted = skeleton == "--extracted"
+    for path in ([] if extracted else [pathlib.Path(skeleton)]) + [pathlib.Path(hexcheck)] + ([] if from_skeleton else [pathlib.Path(first)]):
         if not path.exists():
             missing(f"{path} not found")
     try:
@@ -116,14 +118,14 @@ def main():
         missing(f"python module missing: {e.name}")
     out = pathlib.Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    name = pathlib.Path(skeleton if from_skeleton else first).stem + "_open"
+    name = pathlib.Path(skeleton if from_skeleton else first).stem + ("_open_extracted" if extracted else "_open")
     msh, medit, stats = out / f"{name}.msh", out / f"{name}.mesh", out / f"{name}.json"
     surface = out / f"{name}_surface.obj"
     if from_skeleton:
         source = ["--from-skeleton", skeleton, "--open-ends"]
         planes = [(centre, normal, radius) for centre, normal, radius in swc_leaf_planes(skeleton)]
     else:
-        source = [first, skeleton]
+        source = [first] if extracted else [first, skeleton]
         loops = boundary_loops(first)
         planes = [loop_plane(loop) for loop in loops]
         import vtk  # the input surface, as a format hexcheck reads

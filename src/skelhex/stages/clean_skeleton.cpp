@@ -221,7 +221,7 @@ CleanedSkeleton merge_close_junctions(const Skeleton& skeleton, double merge_fac
     return result;
 }
 
-CleanedSkeleton remove_twigs(const Skeleton& skeleton, double twig_factor)
+CleanedSkeleton remove_twigs(const Skeleton& skeleton, double twig_factor, const std::function<bool(const Vec3&)>& keeps_leaf)
 {
     CleanedSkeleton result;
     Skeleton s = skeleton;
@@ -233,6 +233,7 @@ CleanedSkeleton remove_twigs(const Skeleton& skeleton, double twig_factor)
             int j = arcs[i].nodes.front(), l = arcs[i].nodes.back();
             if (valence[j] == 1) std::swap(j, l);
             if (valence[j] < min_junction_valence || valence[l] != 1) continue;
+            if (keeps_leaf && keeps_leaf(s.points[l])) continue;
             if (distance(s, j, l) < twig_factor * s.radii[j]) {
                 candidates.push_back({distance(s, j, l) / s.radii[j], i});
             }

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "skelhex/mesh/skeleton.h"
@@ -33,7 +34,10 @@ CleanedSkeleton merge_close_junctions(const Skeleton& skeleton, double merge_fac
 /// leaf l whose leaf lies inside the junction's sphere scaled by twig_factor (|p_l - p_j| <
 /// twig_factor r_j), with its inner samples. j may become a valence-2 node. Repeats to a fixed
 /// point, the shortest twig (relative to r_j) first.
-CleanedSkeleton remove_twigs(const Skeleton& skeleton, double twig_factor = 1.0);
+/// A leaf for which `keeps_leaf` is true is never a twig.
+CleanedSkeleton remove_twigs(const Skeleton& skeleton,
+                             double twig_factor = 1.0,
+                             const std::function<bool(const Vec3& leaf)>& keeps_leaf = {});
 
 /// Clearing crowded samples: clears the cluster of samples around junctions. Walking along each arc
 /// away from each junction j, a sample s is deleted when |p_last - p_s| < k (r_last + r_s), where

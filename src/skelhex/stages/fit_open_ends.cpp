@@ -47,18 +47,22 @@ int leaf_meeting(const Skeleton& s,
     double nearest = std::numeric_limits<double>::infinity();
     for (int v = 0; v < static_cast<int>(s.points.size()); ++v) {
         if (adjacency[v].size() != 1 || taken[v]) continue;
-        const Vec3 d = end.centre - s.points[v];
-        const double depth = d.dot(end.normal);
-        const double offset = (d - depth * end.normal).norm();
-        if (depth < -0.25 * end.radius || depth > options.max_leaf_depth * end.radius ||
-            offset > options.max_leaf_offset * end.radius)
-            continue;
-        if (d.norm() < nearest) nearest = d.norm(), best = v;
+        if (!lies_behind_cap(s.points[v], end, options.max_leaf_depth, options.max_leaf_offset)) continue;
+        const double d = (end.centre - s.points[v]).norm();
+        if (d < nearest) nearest = d, best = v;
     }
     return best;
 }
 
 }  // namespace
+
+bool lies_behind_cap(const Vec3& p, const OpenEnd& end, double max_depth, double max_offset)
+{
+    const Vec3 d = end.centre - p;
+    const double depth = d.dot(end.normal);
+    const double offset = (d - depth * end.normal).norm();
+    return depth >= -0.25 * end.radius && depth <= max_depth * end.radius && offset <= max_offset * end.radius;
+}
 
 Skeleton inset_open_end_leaves(Skeleton skeleton, const std::vector<OpenEnd>& ends, double depth)
 {

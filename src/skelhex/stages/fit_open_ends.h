@@ -23,7 +23,16 @@ struct FitOpenEndsOptions {
     /// thinnest leaf comes out 4 radii behind its cap).
     double max_leaf_depth = 6.0;
     double max_leaf_offset = 1.5;
+    /// A leaf this near behind a cap (within max_kept_depth cap radii behind the plane, or a
+    /// quarter ahead, and max_kept_offset off the axis) ends the branch there, and the
+    /// preparation keeps it even when it is near its junction.
+    double max_kept_depth = 2.0;
+    double max_kept_offset = 0.5;
 };
+
+/// Whether `p` lies in the cylinder behind the cap of `end`: at most `max_depth` cap radii behind
+/// its plane (or a quarter radius ahead), within `max_offset` radii of its axis.
+bool lies_behind_cap(const Vec3& p, const OpenEnd& end, double max_depth, double max_offset);
 
 struct FittedOpenEnds {
     Skeleton skeleton;  ///< the nodes between each cap and its set-back leaf removed

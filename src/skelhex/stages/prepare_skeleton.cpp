@@ -73,7 +73,8 @@ void check_prepared(const Skeleton& s, const SurfaceIndex& surface, int n_cycles
 
 PreparedSkeleton prepare_skeleton(const Skeleton& skeleton,
                                   const SurfaceIndex& surface,
-                                  const PrepareSkeletonOptions& options)
+                                  const PrepareSkeletonOptions& options,
+                                  const std::function<bool(const Vec3&)>& keeps_leaf)
 {
     PreparedSkeleton result;
     PrepareSkeletonStats& stats = result.stats;
@@ -115,7 +116,7 @@ PreparedSkeleton prepare_skeleton(const Skeleton& skeleton,
         stats.n_tips_blunted = blunted.n_changes;
         while (true) {
             const CleanedSkeleton merged = merge_close_junctions(s, options.merge_factor);
-            const CleanedSkeleton pruned = remove_twigs(merged.skeleton, options.twig_factor);
+            const CleanedSkeleton pruned = remove_twigs(merged.skeleton, options.twig_factor, keeps_leaf);
             s = pruned.skeleton;
             stats.n_junctions_merged += merged.n_changes;
             stats.n_merges_refused = merged.n_refused;

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -59,9 +60,12 @@ struct PreparedSkeleton {
 };
 
 /// Runs the whole skeleton stage. The input must pass check_skeleton (else InputError, as when
-/// a node outside the surface can be neither moved inside nor dropped). Deterministic.
+/// a node outside the surface can be neither moved inside nor dropped). Deterministic. Leaves
+/// for which `keeps_leaf` is true are never removed as twigs: those that end a branch at an
+/// open end (run_pipeline asks it), short where an extraction's junction lies near an outlet.
 PreparedSkeleton prepare_skeleton(const Skeleton& skeleton,
                                   const SurfaceIndex& surface,
-                                  const PrepareSkeletonOptions& options = {});
+                                  const PrepareSkeletonOptions& options = {},
+                                  const std::function<bool(const Vec3& leaf)>& keeps_leaf = {});
 
 }  // namespace skelhex
