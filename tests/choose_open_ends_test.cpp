@@ -112,6 +112,24 @@ TEST(ChooseOpenEnds, an_open_cylinder_keeps_both_ends_open_at_the_leaves_of_its_
     }
 }
 
+TEST(ChooseOpenEnds, a_y_cut_open_at_its_three_leaves_keeps_its_three_ends_by_extraction)
+{
+    Skeleton y;
+    y.points = {Vec3(0, 0, 0), Vec3(0, 0, 2), Vec3(0, 0, 4), Vec3(0, 0, 6), Vec3(1.5, 0, 7.5), Vec3(3, 0, 9),
+                Vec3(-1.5, 0, 7.5), Vec3(-3, 0, 9)};
+    y.radii = {1, 1, 1, 1, 0.7, 0.7, 0.7, 0.7};
+    y.edges = {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 5}, {3, 6}, {6, 7}};
+    const ChosenOpenEnds chosen = choose_open_ends(tube_surface(y, {.open_ends = true}), std::nullopt);
+    EXPECT_EQ(chosen.stats.n_candidates, 3);
+    ASSERT_EQ(chosen.ends.size(), 3u);
+    for (const OpenEnd& end : chosen.ends) {
+        const double nearest = std::min({(end.centre - y.points[0]).norm(), (end.centre - y.points[5]).norm(),
+                                         (end.centre - y.points[7]).norm()});
+        EXPECT_LT(nearest, 0.05);
+        EXPECT_LT(end.flatness, 1e-9);
+    }
+}
+
 TEST(ChooseOpenEnds, a_round_hole_that_no_leaf_ends_is_filled_faired_and_the_skeleton_extracted_from_that_surface)
 {
     // A flat hole in the middle of the wall: round enough to be tried, far from the leaves.
@@ -137,7 +155,7 @@ TEST(ChooseOpenEnds, a_round_hole_that_no_leaf_ends_is_filled_faired_and_the_ske
 TEST(ChooseOpenEnds, candidates_that_no_leaf_ends_leave_the_surface_as_without_open_ends)
 {
     ChooseOpenEndsOptions strict;
-    strict.rule.max_centre_distance = 0;
+    strict.extracted_rule.max_centre_distance = 0;
     const TriMesh cylinder = open_cylinder();
     const ChosenOpenEnds chosen = choose_open_ends(cylinder, std::nullopt, strict);
     EXPECT_EQ(chosen.stats.n_candidates, 2);

@@ -558,6 +558,17 @@ TEST(PrepareSkeleton, a_twig_inside_its_junction_sphere_is_removed_and_the_junct
     EXPECT_EQ(remove_twigs(pruned.skeleton).n_changes, 0);
 }
 
+TEST(PrepareSkeleton, a_twig_whose_leaf_is_kept_stays)
+{
+    // The same short side branch, its leaf at an open end.
+    Skeleton s = axis_chain(0, 10, 20, 0.6);
+    add_segment(s, 10, Vec3(0.5, 0, 5), 2, 0.3);
+    const auto at_the_end = [](const Vec3& leaf) { return (leaf - Vec3(0.5, 0, 5)).norm() < 1e-9; };
+    const CleanedSkeleton kept = remove_twigs(s, 1.0, at_the_end);
+    EXPECT_EQ(kept.n_changes, 0);
+    EXPECT_EQ(count_valence(kept.skeleton, 3), 1);
+}
+
 TEST(PrepareSkeleton, twig_removal_keeps_long_branches_and_stops_once_the_junction_is_gone)
 {
     // Three arms all within the sphere (radius 2): the shortest goes, then there is no junction.

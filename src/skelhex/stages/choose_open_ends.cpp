@@ -56,7 +56,7 @@ std::vector<Vec3> loop_points(const RepairedSurface& surface, const FilledHole& 
 /// cap). Returns whether it grew.
 bool reach_loop(Skeleton& s, const std::vector<Vec3>& loop, const ChooseOpenEndsOptions& options)
 {
-    if (s.points.empty() || leaf_ended_by(loop, s, options.rule) != no_index) return false;
+    if (s.points.empty() || leaf_ended_by(loop, s, options.extracted_rule) != no_index) return false;
     const Vec3 centre = fit_loop_plane(loop, Vec3::UnitZ()).centre;
     int from = 0;
     for (int v = 1; v < static_cast<int>(s.points.size()); ++v)
@@ -67,7 +67,7 @@ bool reach_loop(Skeleton& s, const std::vector<Vec3>& loop, const ChooseOpenEnds
     const ReachOpenEndsRule& rule = options.reach;
     const bool beyond = d > rule.min_beyond * r && d <= rule.max_reach * end.radius;
     const bool facing = ahead.dot(end.normal) >= rule.min_facing * d;
-    const bool alike = r > 0 && std::max(r / end.radius, end.radius / r) <= options.rule.max_radius_ratio;
+    const bool alike = r > 0 && std::max(r / end.radius, end.radius / r) <= options.extracted_rule.max_radius_ratio;
     if (!beyond || !facing || !alike) return false;
     const Vec3 leaf = end.centre - rule.leaf_depth * end.radius * end.normal;
     const int n_steps = std::max(1, static_cast<int>(std::ceil((leaf - s.points[from]).norm() / (0.5 * end.radius))));
@@ -97,7 +97,7 @@ void extract_and_match(RepairedSurface surface, const ChooseOpenEndsOptions& opt
     }
     if (n_reached > 0) extracted.skeleton = refine_extracted_skeleton(extracted.cleaned, index, options.extraction);
     chosen.stats.n_reached = n_reached;
-    chosen.ends = find_open_ends(surface, extracted.skeleton, options.rule);
+    chosen.ends = find_open_ends(surface, extracted.skeleton, options.extracted_rule);
     chosen.surface = std::move(surface);
 }
 

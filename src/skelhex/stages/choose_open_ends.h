@@ -21,7 +21,7 @@ namespace skelhex {
 /// radius: a hole in a tube's wall, filled flat, is on the sphere, the leaf of a matched end
 /// touches its cap), within `max_reach` loop radii, ahead of it (the direction to the centre
 /// within acos(min_facing) of the loop's normal), the node's radius and the loop's within the
-/// rule's factor. The new leaf is `leaf_depth` loop radii behind the centre, where the flow's
+/// extracted rule's factor. The new leaf is `leaf_depth` loop radii behind the centre, where the flow's
 /// leaves at flat ends lie (.85 to .93 on the VMTK case).
 struct ReachOpenEndsRule {
     double min_beyond = 1.25;
@@ -32,7 +32,11 @@ struct ReachOpenEndsRule {
 
 struct ChooseOpenEndsOptions {
     SurfaceRepairOptions repair;  ///< its fill_flat is the stage's own
-    OpenEndRule rule;             ///< when a loop ends a branch
+    OpenEndRule rule;             ///< when a loop ends a branch of a given skeleton
+    /// and of an extracted one, whose leaf at a flat end lies where its sphere touches the cap,
+    /// about a radius behind the centre (the VMTK case's .85 to .93 loop radii, the open Y's
+    /// trunk of the tests 1.005).
+    OpenEndRule extracted_rule{.max_centre_distance = 1.5};
     CandidateEndRule candidate;   ///< which loops an extraction tries as ends
     ReachOpenEndsRule reach;      ///< which candidates an extraction stopped short of
     ExtractSkeletonOptions extraction;
