@@ -66,7 +66,7 @@ FACTORS = {"default": 1, "8x": 8, "64x": 64}
 MILLION = ("cactus", 1_000_000)
 DEFAULT_LEVEL = 2
 
-# The targets on cost.
+# The cost targets.
 TARGET_GROWTH = 1.5         # time per hex at 64x over time per hex at 8x
 TARGET_RATE = 10_000        # hexes per second, for meshes of at least RATE_FROM hexes
 RATE_FROM = 100_000
