@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
+#include <optional>
 
 namespace skelhex {
 
@@ -136,24 +137,23 @@ std::vector<int> path_from_junction(const std::vector<int>& valence, const Skele
     return {arc.nodes.rbegin(), arc.nodes.rend()};
 }
 
-/// Removes the leaf arc whose length, relative to its junction's radius, is smallest, among
-/// those shorter than twig_factor times it and the side branches that break the rule. Returns
-/// false when there is none.
-bool prune_one_twig(Skeleton& s, const SurfaceIndex& index, const ExtractSkeletonOptions& options)
+/// Removes the leaf arc of least score, among those `score(arc, path, scale, bound)` gives one
+/// below `bound` (the least so far; nullopt: not a candidate, or not below it). `path` runs
+/// from the arc's junction to its leaf. Returns false when there is none.
+template <class Score>
+bool prune_least_leaf_arc(Skeleton& s, const Score& score)
 {
     const auto valence = skeleton_valences(s);
     const auto arcs = skeleton_arcs(s);
     const auto scale = node_scales(s);
     int best = no_index;
-    double best_ratio = std::numeric_limits<double>::infinity();
+    double best_score = std::numeric_limits<double>::infinity();
     for (int k = 0; k < static_cast<int>(arcs.size()); ++k) {
         const std::vector<int> path = path_from_junction(valence, arcs[k]);
         if (path.empty()) continue;
-        const double ratio = arc_length(s, arcs[k]) / std::max(scale[path.front()], 1e-300);
-        if (ratio >= best_ratio) continue;
-        if (ratio < options.twig_factor ||
-            !satisfies_side_branch_rule(measure_side_branch(s, index, scale, path), options)) {
-            best_ratio = ratio;
+        const std::optional<double> value = score(arcs[k], path, scale, best_score);
+        if (value && *value < best_score) {
+            best_score = *value;
             best = k;
         }
     }
@@ -162,27 +162,30 @@ bool prune_one_twig(Skeleton& s, const SurfaceIndex& index, const ExtractSkeleto
     return true;
 }
 
+/// Removes the leaf arc whose length, relative to its junction's radius, is smallest, among
+/// those shorter than twig_factor times it and the side branches that break the rule. Returns
+/// false when there is none.
+bool prune_one_twig(Skeleton& s, const SurfaceIndex& index, const ExtractSkeletonOptions& options)
+{
+    return prune_least_leaf_arc(s, [&](const SkeletonArc& arc, const std::vector<int>& path,
+                                       const std::vector<double>& scale, double bound) -> std::optional<double> {
+        const double ratio = arc_length(s, arc) / std::max(scale[path.front()], 1e-300);
+        if (ratio >= bound) return std::nullopt;  // measuring the branch cannot make it win
+        if (ratio < options.twig_factor ||
+            !satisfies_side_branch_rule(measure_side_branch(s, index, scale, path), options))
+            return ratio;
+        return std::nullopt;
+    });
+}
+
 /// Removes the side branch of least protrusion over radius. Returns false when there is none.
 bool prune_weakest_side_branch(Skeleton& s, const SurfaceIndex& index)
 {
-    const auto valence = skeleton_valences(s);
-    const auto arcs = skeleton_arcs(s);
-    const auto scale = node_scales(s);
-    int best = no_index;
-    double best_ratio = std::numeric_limits<double>::infinity();
-    for (int k = 0; k < static_cast<int>(arcs.size()); ++k) {
-        const std::vector<int> path = path_from_junction(valence, arcs[k]);
-        if (path.empty()) continue;
+    return prune_least_leaf_arc(s, [&](const SkeletonArc&, const std::vector<int>& path,
+                                       const std::vector<double>& scale, double) -> std::optional<double> {
         const SideBranch branch = measure_side_branch(s, index, scale, path);
-        const double ratio = branch.protrusion / std::max(branch.radius, 1e-300);
-        if (ratio < best_ratio) {
-            best_ratio = ratio;
-            best = k;
-        }
-    }
-    if (best == no_index) return false;
-    remove_leaf_arc(s, valence, arcs[best]);
-    return true;
+        return branch.protrusion / std::max(branch.radius, 1e-300);
+    });
 }
 
 /// Unit direction from the first node of a path to its point at arc length `reach`.
