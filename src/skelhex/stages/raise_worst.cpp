@@ -382,7 +382,7 @@ RaiseWorstResult raise_worst(const HexMesh& mesh,
     const size_t n_hexes = sj.size();
     const size_t n_worst = std::clamp<size_t>(
         static_cast<size_t>(std::ceil(options.fraction * static_cast<double>(n_hexes))), 1,
-        n_hexes);
+        std::min<size_t>(n_hexes, std::max(options.max_worst, 1)));
 
     std::int64_t n_evaluations = 0;
     for (int round = 0; round < options.rounds; ++round) {

@@ -12,6 +12,10 @@ namespace skelhex {
 
 struct RaiseWorstOptions {
     double fraction = 0.01;    ///< the worst hexes (at least one) whose neighbourhood moves
+    int max_worst = 300;       ///< but at most this many: on a 235 000-hex vessel tree, 1 % of
+                               ///< the hexes made one soft minimum over 2 350 of them that took
+                               ///< 20-30 s to optimise and raised the minimum less (.606) than
+                               ///< the worst 300 did in 1 s (.624)
     int rings = 2;             ///< rings of hexes around them whose points move with them
     int rounds = 3;            ///< each round picks the worst hexes again
     int max_iterations = 100;  ///< L-BFGS iterations per round
