@@ -40,6 +40,7 @@
 #include "skelhex/quality/describe_hex_mesh.h"
 #include "skelhex/quality/quality_report.h"
 #include "skelhex/stages/choose_open_ends.h"
+#include "skelhex/stages/fit_open_ends.h"
 #include "skelhex/stages/move_nodes_inside.h"
 
 namespace skelhex::cli {
@@ -306,22 +307,35 @@ int run_mesh(const MeshCommand& command)
 int run_skeleton(const SkeletonCommand& command)
 {
     check_skeleton_output(command.output);
-    const RepairedSurface surface = load_surface(command.surface);
+    // The holes that end a branch stay open ends, as `mesh` keeps them: filled faired, an
+    // inlet's dome can cost the extraction a branch (the VMTK case lost one of its three).
+    const TriMesh raw = read_surface(command.surface);
+    std::optional<Skeleton> given;
+    if (!command.skeleton.empty()) given = load_skeleton(command.skeleton).skeleton;
+    ChosenOpenEnds chosen = with_open_ends(command.surface, raw, given, {}, true);
+    const RepairedSurface& surface = chosen.surface;
     const SurfaceIndex index(surface.mesh);
     Skeleton input;
-    if (command.skeleton.empty()) {
-        const ExtractedSkeleton extracted = extract_skeleton(surface.mesh);
+    if (given) {
+        input = std::move(*given);
+    } else {
+        const ExtractedSkeleton extracted = chosen.extracted ? std::move(*chosen.extracted) : extract_skeleton(surface.mesh);
         log_info("extracted skeleton: " + std::to_string(extracted.skeleton.points.size()) + " nodes, " +
                  std::to_string(extracted.stats.n_cycles) + " cycles (" + fixed_text(extracted.stats.seconds, 2) + " s)");
         input = extracted.skeleton;
-    } else {
-        input = load_skeleton(command.skeleton).skeleton;
     }
     PrepareSkeletonOptions options;
     options.recompute_radii = command.recompute_radii;
     options.resample = !command.no_resample;
-    const PreparedSkeleton prepared = prepare_skeleton(input, index, options);
+    PreparedSkeleton prepared = prepare_skeleton_for_open_ends(input, index, options, chosen.ends);
     for (const auto& warning : prepared.warnings) log_warning("skeleton: " + warning);
+    if (!chosen.ends.empty()) {
+        // Each branch that an open end ends reaches the centre of its cap, as centerlines end
+        // at their inlets and outlets; `mesh` sets its leaf back behind the cap again.
+        FittedOpenEnds fitted = fit_open_ends(prepared.skeleton, chosen.ends);
+        for (const FlatEnd& end : fitted.flat_ends) fitted.skeleton.points[end.leaf] = end.centre;
+        prepared.skeleton = std::move(fitted.skeleton);
+    }
     write_skeleton(command.output, prepared.skeleton);
     const PrepareSkeletonStats& st = prepared.stats;
     std::cout << "skeleton: " << st.n_nodes_before << " -> " << st.n_nodes_after << " nodes, "

@@ -252,6 +252,12 @@ add_test(NAME vessels.open_ends_vmtk_extracted
           ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/open_ends
           ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71.vtp --extracted)
 set_tests_properties(vessels.open_ends_vmtk_extracted PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "python;vessels")
+# The skeleton that `skelhex skeleton` writes for it reaches the three loops, and meshes so.
+add_test(NAME vessels.open_ends_vmtk_skeleton_command
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_open_ends.py $<TARGET_FILE:skelhex_cli>
+          ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/open_ends
+          ${PROJECT_SOURCE_DIR}/../shared/data/vessels/Case_test_71.vtp --skeleton-command)
+set_tests_properties(vessels.open_ends_vmtk_skeleton_command PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS "python;vessels")
 add_test(NAME vessels.open_ends_from_skeleton_ICA
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_open_ends.py $<TARGET_FILE:skelhex_cli>
           ${PROJECT_SOURCE_DIR}/../shared/tools/hexcheck ${CMAKE_CURRENT_BINARY_DIR}/open_ends

@@ -3,10 +3,14 @@
 
     check_open_ends.py SKELHEX HEXCHECK OUT_DIR SURFACE SKELETON
     check_open_ends.py SKELHEX HEXCHECK OUT_DIR SURFACE --extracted
+    check_open_ends.py SKELHEX HEXCHECK OUT_DIR SURFACE --skeleton-command
     check_open_ends.py SKELHEX HEXCHECK OUT_DIR --from-skeleton SKELETON.swc
 
 The first form meshes SURFACE (a VTK PolyData surface open at its inlets and outlets) with
-SKELETON, the second without one (the skeleton extracted, every loop still a cap), the third the tubes of an SWC tree cut open at its leaves (--open-ends). Each writes
+SKELETON, the second without one (the skeleton extracted, every loop still a cap), the third
+with the skeleton that `skelhex skeleton SURFACE` writes (one of its leaves at every loop's
+centroid, within 10 % of the loop's radius), the fourth the tubes of an SWC tree cut open at its leaves
+(--open-ends). Each writes
 .msh and .mesh, runs hexcheck --strict on both (with --surface: the input surface, or the tube
 surface), reads the .msh groups back with meshio and checks: the groups are volume, wall,
 cap_0 ... cap_{n-1}, one cap per open loop (per leaf); every point of cap i lies within 1 % of
@@ -100,13 +104,25 @@ def swc_leaf_planes(path):
     return planes
 
 
+def skel_leaves(path):
+    """The leaves of a .skel file (ID X Y Z RADIUS #NEIGHBOURS NEIGHBOURS...), as points."""
+    import numpy as np
+    leaves = []
+    for line in pathlib.Path(path).read_text().splitlines()[2:]:
+        fields = line.split()
+        if len(fields) >= 6 and int(fields[5]) == 1:
+            leaves.append([float(f) for f in fields[1:4]])
+    return np.array(leaves).reshape(-1, 3)
+
+
 def main():
     if len(sys.argv) != 6:
         sys.exit(__doc__)
     skelhex, hexcheck, out_dir, first, skeleton = sys.argv[1:6]
     from_skeleton = first == "--from-skeleton"
     extracted = skeleton == "--extracted"
-    for path in ([] if extracted else [pathlib.Path(skeleton)]) + [pathlib.Path(hexcheck)] + ([] if from_skeleton else [pathlib.Path(first)]):
+    by_command = skeleton == "--skeleton-command"
+    for path in ([] if extracted or by_command else [pathlib.Path(skeleton)]) + [pathlib.Path(hexcheck)] + ([] if from_skeleton else [pathlib.Path(first)]):
         if not path.exists():
             missing(f"{path} not found")
     try:
@@ -118,7 +134,8 @@ def main():
         missing(f"python module missing: {e.name}")
     out = pathlib.Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    name = pathlib.Path(skeleton if from_skeleton else first).stem + ("_open_extracted" if extracted else "_open")
+    name = pathlib.Path(skeleton if from_skeleton else first).stem + \
+        ("_open_extracted" if extracted else "_open_skeleton_command" if by_command else "_open")
     msh, medit, stats = out / f"{name}.msh", out / f"{name}.mesh", out / f"{name}.json"
     surface = out / f"{name}_surface.obj"
     if from_skeleton:
@@ -138,6 +155,17 @@ def main():
         writer.SetInputConnection(triangulate.GetOutputPort())
         writer.Write()
     checks = []
+    if by_command:
+        skeleton = out / f"{name}.skel"
+        status = run([skelhex, "skeleton", first, "-o", skeleton])
+        checks.append((f"skelhex skeleton -o {skeleton.name} exit {status} == 0", status == 0))
+        if status != 0:
+            return report_checks(checks)
+        source = [first, skeleton]
+        leaves = skel_leaves(skeleton)
+        for centre, _, radius in planes:
+            nearest = np.linalg.norm(leaves - centre, axis=1).min() / radius if len(leaves) else float("inf")
+            checks.append((f"a leaf of {skeleton.name} {nearest:.3f} loop radii from the loop's centroid <= 0.1", nearest <= 0.1))
     for output, extra in ((msh, ["--stats", stats] + (["--surface-out", surface] if from_skeleton else [])), (medit, [])):
         status = run([skelhex, "mesh", *source, "-o", output, *extra])
         checks.append((f"skelhex mesh -o {output.name} exit {status} == 0", status == 0))
@@ -189,6 +217,10 @@ def main():
                 (f"{cap}: normal {turn:.2f} degrees from the plane's <= 2", turn <= 2),
                 (f"{cap}: normal outward", outward),
             ]
+    return report_checks(checks)
+
+
+def report_checks(checks):
     for text, ok in checks:
         print(("ok: " if ok else "FAILED: ") + text)
     return 0 if all(ok for _, ok in checks) else 1

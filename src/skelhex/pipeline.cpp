@@ -255,18 +255,8 @@ void mesh_from_skeleton(const TriMesh& surface,
                         PipelineResult& r,
                         StageClock* clock)
 {
-    std::function<bool(const Vec3&)> ends_a_branch;
-    if (!options.open_ends.empty()) {
-        ends_a_branch = [&options](const Vec3& leaf) {
-            const FitOpenEndsOptions& fit = options.open_end_fit;
-            return std::any_of(options.open_ends.begin(), options.open_ends.end(), [&](const OpenEnd& end) {
-                return lies_behind_cap(leaf, end, fit.max_kept_depth, fit.max_kept_offset);
-            });
-        };
-    }
-    r.prepared = prepare_skeleton(
-        options.open_ends.empty() ? r.input_skeleton : inset_open_end_leaves(r.input_skeleton, options.open_ends), index,
-        options.skeleton, ends_a_branch);
+    r.prepared = prepare_skeleton_for_open_ends(r.input_skeleton, index, options.skeleton, options.open_ends,
+                                                options.open_end_fit);
     const PrepareSkeletonStats& ps = r.prepared.stats;
     report(clock, "skeleton",
            cat(ps.n_nodes_before, " -> ", ps.n_nodes_after, " nodes, ", ps.n_nodes_moved_inside,

@@ -77,6 +77,21 @@ Skeleton inset_open_end_leaves(Skeleton skeleton, const std::vector<OpenEnd>& en
     return skeleton;
 }
 
+PreparedSkeleton prepare_skeleton_for_open_ends(const Skeleton& skeleton,
+                                                const SurfaceIndex& index,
+                                                const PrepareSkeletonOptions& options,
+                                                const std::vector<OpenEnd>& ends,
+                                                const FitOpenEndsOptions& fit)
+{
+    if (ends.empty()) return prepare_skeleton(skeleton, index, options);
+    const auto ends_a_branch = [&](const Vec3& leaf) {
+        return std::any_of(ends.begin(), ends.end(), [&](const OpenEnd& end) {
+            return lies_behind_cap(leaf, end, fit.max_kept_depth, fit.max_kept_offset);
+        });
+    };
+    return prepare_skeleton(inset_open_end_leaves(skeleton, ends), index, options, ends_a_branch);
+}
+
 FittedOpenEnds fit_open_ends(const Skeleton& prepared, const std::vector<OpenEnd>& ends, const FitOpenEndsOptions& options)
 {
     FittedOpenEnds result;

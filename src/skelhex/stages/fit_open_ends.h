@@ -7,6 +7,7 @@
 #include "skelhex/mesh/open_ends.h"
 #include "skelhex/mesh/skeleton.h"
 #include "skelhex/stages/build_tubular_structure.h"
+#include "skelhex/stages/prepare_skeleton.h"
 
 namespace skelhex {
 
@@ -53,6 +54,15 @@ struct FittedOpenEnds {
 /// fall within the junction's sphere and drop the branch as a twig (the VMTK centerlines' tubes
 /// cut open lost an outlet so).
 Skeleton inset_open_end_leaves(Skeleton skeleton, const std::vector<OpenEnd>& ends, double depth = 0.25);
+
+/// prepare_skeleton for a surface open at `ends`: their leaves inset behind the caps
+/// (inset_open_end_leaves), and a leaf close behind a cap (max_kept_depth, max_kept_offset)
+/// kept as the end of its branch, never removed as a twig. No ends: prepare_skeleton itself.
+PreparedSkeleton prepare_skeleton_for_open_ends(const Skeleton& skeleton,
+                                                const SurfaceIndex& index,
+                                                const PrepareSkeletonOptions& options,
+                                                const std::vector<OpenEnd>& ends,
+                                                const FitOpenEndsOptions& fit = {});
 
 /// The prepared skeleton's leaves at the open ends moved where the terminal prism of each can
 /// end in its cap's plane: every node of the leaf's branch less than setback + min_last_slab

@@ -62,7 +62,7 @@ struct PreparedSkeleton {
 /// Runs the whole skeleton stage. The input must pass check_skeleton (else InputError, as when
 /// a node outside the surface can be neither moved inside nor dropped). Deterministic. Leaves
 /// for which `keeps_leaf` is true are never removed as twigs: those that end a branch at an
-/// open end (run_pipeline asks it), short where an extraction's junction lies near an outlet.
+/// open end (prepare_skeleton_for_open_ends asks it), short where an extraction's junction lies near an outlet.
 PreparedSkeleton prepare_skeleton(const Skeleton& skeleton,
                                   const SurfaceIndex& surface,
                                   const PrepareSkeletonOptions& options = {},
