@@ -204,6 +204,7 @@ int run_mesh(const MeshCommand& command)
     RepairedSurface surface;
     std::optional<Skeleton> skeleton;
     std::optional<ExtractedSkeleton> extracted;
+    std::optional<ChosenOpenEnds::Stats> holes;  // of the surface given
     PipelineOptions options;
     if (from_skeleton) {
         std::tie(surface, skeleton, options.open_ends) = surface_from_skeleton(command);
@@ -212,6 +213,7 @@ int run_mesh(const MeshCommand& command)
         const TriMesh input = read_surface(command.surface);
         if (!command.skeleton.empty()) skeleton = load_skeleton(command.skeleton).skeleton;
         ChosenOpenEnds chosen = with_open_ends(command.surface, input, skeleton, options.extraction, true);
+        holes = chosen.stats;
         surface = std::move(chosen.surface);
         options.open_ends = std::move(chosen.ends);
         extracted = std::move(chosen.extracted);
@@ -276,7 +278,7 @@ int run_mesh(const MeshCommand& command)
     }
     if (!command.surface_out.empty()) write_tri_mesh(command.surface_out, surface.mesh);
     if (!command.dump.empty()) write_pipeline_dump(command.dump, result);
-    if (!command.stats.empty()) write_text_file(command.stats, pipeline_stats_json(result));
+    if (!command.stats.empty()) write_text_file(command.stats, pipeline_stats_json(result, holes ? &*holes : nullptr));
     const QualityGate gate{.min_sj = command.min_sj.value_or(0.0),
                            .max_distance = *parse_distance_limit(command.max_distance),
                            .max_distance_text = command.max_distance};

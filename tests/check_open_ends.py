@@ -189,7 +189,12 @@ def main():
         n_caps = len(planes)
         expected = ["wall"] + [f"cap_{i}" for i in range(n_caps)]
         checks.append((f"surface groups {sorted(names.values())} == {sorted(expected)}", sorted(names.values()) == sorted(expected)))
-        caps = {c["name"]: c for c in json.loads(stats.read_text())["caps"]}
+        stats_report = json.loads(stats.read_text())
+        caps = {c["name"]: c for c in stats_report["caps"]}
+        if not from_skeleton:
+            holes = stats_report["open_ends"]["holes"]
+            checks.append((f"--stats: {holes['kept_open']} of {holes['in_the_surface']} holes kept open == {n_caps} of {len(planes)}",
+                           (holes["kept_open"], holes["in_the_surface"]) == (n_caps, len(planes))))
         quads = {}
         for block, tags in zip(mesh.cells, mesh.cell_data["gmsh:physical"]):
             if block.type != "quad":

@@ -48,7 +48,7 @@ void write_pipeline_dump(const std::filesystem::path& dir, const PipelineResult&
     write_hex_mesh(dir / "8_final.vtk", r.mesh(), r.fields);
 }
 
-std::string pipeline_stats_json(const PipelineResult& r)
+std::string pipeline_stats_json(const PipelineResult& r, const ChosenOpenEnds::Stats* holes)
 {
     nlohmann::json j = nlohmann::json::parse(quality_report_json(r.quality));
     nlohmann::json stages = nlohmann::json::array();
@@ -149,6 +149,13 @@ std::string pipeline_stats_json(const PipelineResult& r)
                       {"met_by_a_leaf", r.fitted_ends.stats.n_met},
                       {"nodes_removed", r.fitted_ends.stats.n_nodes_removed},
                       {"max_cap_point_move_rel", r.flattened_caps.max_move}};
+    if (holes) {
+        j["open_ends"]["holes"] = {{"in_the_surface", holes->n_holes},
+                                   {"kept_open", r.fitted_ends.stats.n_ends},
+                                   {"tried_by_extraction", holes->n_candidates},
+                                   {"reached_by_an_added_branch", holes->n_reached},
+                                   {"extractions", holes->n_extractions}};
+    }
     return j.dump(2) + "\n";
 }
 
