@@ -72,6 +72,10 @@ def main():
         (f"largest edge ratio in a hex {edge_ratio:.1f} < {MAX_EDGE_RATIO}", edge_ratio < MAX_EDGE_RATIO),
         (f"hexcheck --strict: {'valid' if status == 0 else 'INVALID: ' + '; '.join(checked['errors'])}", status == 0),
     ]
+    asked = model_gates.hexes_asked(row["variant"])
+    if asked:
+        n = checked["mesh"]["hexahedra"]
+        checks.append((f"{n} hexes within 20 % of the {asked} asked", abs(n / int(asked) - 1) <= 0.2))
     for text, ok in checks:
         print(("ok      " if ok else "FAILED  ") + text)
     return 0 if all(ok for _, ok in checks) else 1

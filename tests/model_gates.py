@@ -7,6 +7,7 @@
 """
 import argparse
 import pathlib
+import re
 import sys
 
 TABLE = pathlib.Path(__file__).with_name("model_gates.tsv")
@@ -50,7 +51,7 @@ def load(path=TABLE):
 
 
 def model_name(row):
-    return row["name"].removesuffix("_extracted").removesuffix("_no_scaling").removesuffix("_level3").removesuffix("_hexes")
+    return re.sub(r"_(extracted|no_scaling|level3|hexes)(_\w+)?$", "", row["name"])
 
 
 def readme_table(rows):

@@ -349,7 +349,13 @@ void mesh_from_skeleton(const TriMesh& surface,
     if (options.max_hexes > 0 && n_hexes > options.max_hexes)
         throw TooManyHexes(n_hexes, options.max_hexes, r.gridded.level);
 
-    mesh_from_projection(r.gridded, r.prepared.skeleton, surface, index, options, options.projection, r, clock);
+    PipelineOptions fitting = options;
+    // Not a branch-level fit, whose refinement is what is checked: with 10 rounds DINOPET's came
+    // out refined with min SJ .37 instead of .54.
+    const bool regridded = options.size.hexes > 0 && !r.size.branch_levels &&
+                           (r.size.section_factor != 1 || r.size.n_layers_split > 0 || r.size.level != options.level);
+    if (regridded) fitting.raise_worst.rounds = std::max(options.raise_worst.rounds, options.size_fit_rounds);
+    mesh_from_projection(r.gridded, r.prepared.skeleton, surface, index, fitting, options.projection, r, clock);
     // Over a small feature a few boundary quads can stay folded, and whether the untangling
     // then frees every hex turns on the last bits of the projection (ARMADILLO left one
     // inverted hex after a change of tie-breaking between equally close triangles, and none
@@ -361,7 +367,7 @@ void mesh_from_skeleton(const TriMesh& surface,
         ++r.n_retries;
         projection.unfold_iterations = 4 * std::max(projection.unfold_iterations, 1);
         PipelineResult again;
-        mesh_from_projection(r.gridded, r.prepared.skeleton, surface, index, options, projection, again, nullptr);
+        mesh_from_projection(r.gridded, r.prepared.skeleton, surface, index, fitting, projection, again, nullptr);
         const int after = n_inverted(again.optimized.mesh);
         const bool better =
             after < before || (after == before &&
