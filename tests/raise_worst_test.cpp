@@ -87,6 +87,32 @@ SlidTopFace slid_top_face()
     return s;
 }
 
+TEST(RaiseWorst, at_most_max_worst_hexes_and_their_rings_move)
+{
+    const HexMesh grid = test::hex_grid(10, 10, 10);
+    const std::vector<bool> locked = boundary_points(grid);
+    HexMesh mesh = test::jittered(grid, 0.2, 7);
+    for (size_t v = 0; v < mesh.points.size(); ++v) {
+        if (locked[v]) mesh.points[v] = grid.points[v];
+    }
+    auto n_moved = [&](int max_worst) {
+        RaiseWorstOptions options;
+        options.fraction = 1;  // every hex, but for the cap
+        options.max_worst = max_worst;
+        options.rings = 1;
+        options.rounds = 1;
+        const RaiseWorstResult r = raise_worst(mesh, locked, {}, options);
+        int n = 0;
+        for (size_t v = 0; v < mesh.points.size(); ++v) n += r.mesh.points[v] != mesh.points[v];
+        return n;
+    };
+    // The worst hex and one ring around it: 3 x 3 x 3 hexes, 64 points.
+    const int capped = n_moved(1);
+    EXPECT_GE(capped, 1);
+    EXPECT_LE(capped, 64);
+    EXPECT_GT(n_moved(1000), 64);
+}
+
 TEST(RaiseWorst, one_displaced_interior_point_goes_back_near_the_grid)
 {
     HexMesh mesh = test::hex_grid(3, 3, 3);

@@ -349,13 +349,17 @@ void mesh_from_skeleton(const TriMesh& surface,
     if (options.max_hexes > 0 && n_hexes > options.max_hexes)
         throw TooManyHexes(n_hexes, options.max_hexes, r.gridded.level);
 
-    PipelineOptions fitting = options;
-    // Not a branch-level fit, whose refinement is what is checked: with 10 rounds DINOPET's came
-    // out refined with min SJ .37 instead of .54.
-    const bool regridded = options.size.hexes > 0 && !r.size.branch_levels &&
-                           (r.size.section_factor != 1 || r.size.n_layers_split > 0 || r.size.level != options.level);
-    if (regridded) fitting.raise_worst.rounds = std::max(options.raise_worst.rounds, options.size_fit_rounds);
-    mesh_from_projection(r.gridded, r.prepared.skeleton, surface, index, fitting, options.projection, r, clock);
+    // A count's fit gridded otherwise than the default's gets size_fit_rounds of optimisation
+    // when it is the final mesh. Not one that is refined: the rounds move its boundary within
+    // the surface band, and the refinement then folds more hexes (CACTUS at 1 000 000 hexes,
+    // its fit refined by 7: min SJ .66 instead of .77; DINOPET's branch levels refined: .37
+    // instead of .54).
+    PipelineOptions fit_options = options;
+    const bool regridded = options.size.hexes > 0 && r.size.refinement == 1 &&
+                           (r.size.branch_levels || r.size.section_factor != 1 || r.size.n_layers_split > 0 ||
+                            r.size.level != options.level);
+    if (regridded) fit_options.raise_worst.rounds = std::max(options.raise_worst.rounds, options.size_fit_rounds);
+    mesh_from_projection(r.gridded, r.prepared.skeleton, surface, index, fit_options, options.projection, r, clock);
     // Over a small feature a few boundary quads can stay folded, and whether the untangling
     // then frees every hex turns on the last bits of the projection (ARMADILLO left one
     // inverted hex after a change of tie-breaking between equally close triangles, and none
@@ -367,7 +371,7 @@ void mesh_from_skeleton(const TriMesh& surface,
         ++r.n_retries;
         projection.unfold_iterations = 4 * std::max(projection.unfold_iterations, 1);
         PipelineResult again;
-        mesh_from_projection(r.gridded, r.prepared.skeleton, surface, index, fitting, projection, again, nullptr);
+        mesh_from_projection(r.gridded, r.prepared.skeleton, surface, index, fit_options, projection, again, nullptr);
         const int after = n_inverted(again.optimized.mesh);
         const bool better =
             after < before || (after == before &&

@@ -64,11 +64,11 @@ struct PipelineOptions {
     PillowOptions pillow;
     UntangleOptions untangle;
     RaiseWorstOptions raise_worst;  ///< rounds = 0 leaves the untangled mesh as it is
-    /// The fit of a hex count gridded otherwise than the default (layers split along the arcs,
-    /// other sections or levels; not branch levels) is optimised for up to this many rounds: its junctions
-    /// keep more poor hexes than the default's fit, whose 3 rounds spare its fit to the surface
-    /// (more rounds there raise DINOPET's minimum SJ .55 -> .60 for a Hausdorff distance 1.97 ->
-    /// 2.17 %).
+    /// The fit of a size target gridded otherwise than the default (layers split along the
+    /// arcs, other sections, levels or branch levels), when it is not refined, is optimised for
+    /// up to this many rounds: its junctions keep more poor hexes than the default's fit, whose
+    /// 3 rounds spare its fit to the surface (more rounds there raise DINOPET's minimum SJ .55
+    /// -> .60 for a Hausdorff distance 1.97 -> 2.17 %).
     int size_fit_rounds = 10;
     /// A mesh left with inverted hexes, whose projection left boundary quads folded, is made
     /// again from the projection, at most this many times, each with 4 times the unfolding
