@@ -22,10 +22,9 @@ fails, 77 (skip) when the data, the checker, meshio or VTK is missing, but 1 the
 """
 import json
 import pathlib
-import subprocess
 import sys
 
-from end_to_end import missing, run
+from end_to_end import missing, read_skel, run
 
 
 def boundary_loops(polydata_path):
@@ -104,17 +103,6 @@ def swc_leaf_planes(path):
     return planes
 
 
-def skel_leaves(path):
-    """The leaves of a .skel file (ID X Y Z RADIUS #NEIGHBOURS NEIGHBOURS...), as points."""
-    import numpy as np
-    leaves = []
-    for line in pathlib.Path(path).read_text().splitlines()[2:]:
-        fields = line.split()
-        if len(fields) >= 6 and int(fields[5]) == 1:
-            leaves.append([float(f) for f in fields[1:4]])
-    return np.array(leaves).reshape(-1, 3)
-
-
 def main():
     if len(sys.argv) != 6:
         sys.exit(__doc__)
@@ -162,7 +150,8 @@ def main():
         if status != 0:
             return report_checks(checks)
         source = [first, skeleton]
-        leaves = skel_leaves(skeleton)
+        points, _, adjacency = read_skel(skeleton)
+        leaves = np.array([p for p, around in zip(points, adjacency) if len(around) == 1]).reshape(-1, 3)
         for centre, _, radius in planes:
             nearest = np.linalg.norm(leaves - centre, axis=1).min() / radius if len(leaves) else float("inf")
             checks.append((f"a leaf of {skeleton.name} {nearest:.3f} loop radii from the loop's centroid <= 0.1", nearest <= 0.1))

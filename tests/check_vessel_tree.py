@@ -18,7 +18,7 @@ import math
 import pathlib
 import sys
 
-from end_to_end import missing, run
+from end_to_end import missing, read_skel, run
 
 MIN_SJ = 0.2
 # Extracted: the junctions the flow places make blocks skewer than the tree's own (seed 10: 0.17).
@@ -45,17 +45,6 @@ def surface_genus(ply):
             if words[:1] == ["end_header"]:
                 break
     return 1 - (counts["vertex"] - counts["face"] / 2) / 2
-
-
-def read_skel(path):
-    """Points, radii and adjacency lists of a .skel file (ids renumbered in file order)."""
-    lines = pathlib.Path(path).read_text().split("\n")
-    rows = [line.split() for line in lines[2:2 + int(lines[1])]]
-    index = {int(r[0]): k for k, r in enumerate(rows)}
-    points = [tuple(float(x) for x in r[1:4]) for r in rows]
-    radii = [float(r[4]) for r in rows]
-    adjacency = [[index[int(x)] for x in r[6:6 + int(r[5])]] for r in rows]
-    return points, radii, adjacency
 
 
 def side_branches(points, radii, adjacency):
